@@ -297,7 +297,7 @@ private:
     static bool Supported(const std::string& ext) {
         static const std::set<std::string> kSupported = {
             "KHR_materials_emissive_strength", "KHR_materials_specular", "KHR_materials_ior",
-            "KHR_lights_punctual", "KHR_mesh_quantization"};
+            "KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform"};
         return kSupported.count(ext) > 0;
     }
 
@@ -469,9 +469,11 @@ private:
             return Fail(what + ": texture " + std::to_string(index) + " out of range (" +
                         std::to_string(model_.textures.size()) + " textures)");
         if (texCoord < 0) return Fail(what + ": invalid texCoord " + std::to_string(texCoord));
-        if (texCoord != 0)
+        if (texCoord > 1) {
             Warn(what + " uses TEXCOORD_" + std::to_string(texCoord) +
-                 "; only TEXCOORD_0 is loaded");
+                 "; only TEXCOORD_0 and TEXCOORD_1 are loaded, using TEXCOORD_0");
+            texCoord = 0;
+        }
         if (!options_.loadTextures) return true;
         const tinygltf::Texture& texture = model_.textures[size_t(index)];
         if (texture.source < 0) {
@@ -499,7 +501,7 @@ private:
         auto key = std::make_tuple(texture.source, srgb, int(wrapS), int(wrapT));
         auto found = textureIndex_.find(key);
         if (found != textureIndex_.end()) {
-            *ref = TextureRef{found->second, texCoord};
+            *ref = TextureRef{found->second, texCoord, TextureTransform{}};
             return true;
         }
         const tinygltf::Image& image = model_.images[size_t(texture.source)];
@@ -530,7 +532,7 @@ private:
         scene_.textures.push_back(std::move(decoded));
         textureIndex_.emplace(key, sceneIndex);
         imageIndex_.emplace(std::make_pair(texture.source, srgb), sceneIndex);
-        *ref = TextureRef{sceneIndex, texCoord};
+        *ref = TextureRef{sceneIndex, texCoord, TextureTransform{}};
         return true;
     }
 
@@ -558,24 +560,70 @@ private:
         MemberNumber(info, "texCoord", &texCoordValue);
         int index = AsIndex(indexValue), texCoord = AsIndex(texCoordValue);
         if (index < 0) return Fail(what + ": " + key + " has an invalid texture index");
-        if (info.Has("extensions")) WarnTextureExtensions(info.Get("extensions"), what);
-        return TextureFor(index, texCoord, srgb, what + " " + key, ref);
+        const std::string where = what + " " + key;
+        TextureTransform transform;
+        if (info.Has("extensions")) {
+            const tinygltf::Value& extensions = info.Get("extensions");
+            for (const std::string& name : extensions.Keys())
+                if (!TextureInfoExtension(name, extensions.Get(name), where, &transform,
+                                          &texCoord))
+                    return false;
+        }
+        if (!TextureFor(index, texCoord, srgb, where, ref)) return false;
+        ref->transform = transform;
+        return true;
     }
 
-    void WarnTextureExtensions(const tinygltf::Value& extensions, const std::string& what) {
-        for (const std::string& ext : extensions.Keys()) Warn(what + ": " + ext + " ignored");
-    }
-    void WarnTextureExtensions(const tinygltf::ExtensionMap& extensions,
-                               const std::string& what) {
-        for (const auto& entry : extensions) Warn(what + ": " + entry.first + " ignored");
+    // One extension of a textureInfo: KHR_texture_transform fills *transform (and overrides
+    // *texCoord when it has one); any other is ignored with a warning.
+    bool TextureInfoExtension(const std::string& name, const tinygltf::Value& ext,
+                              const std::string& what, TextureTransform* transform,
+                              int* texCoord) {
+        if (name != "KHR_texture_transform") {
+            Warn(what + ": " + name.substr(0, 64) + " ignored");
+            return true;
+        }
+        const std::string where = what + " KHR_texture_transform";
+        if (!ext.IsObject()) return Fail(where + " must be an object");
+        auto pair = [&](const char* key, glm::vec2* out) {
+            if (!ext.Has(key)) return true;
+            const tinygltf::Value& v = ext.Get(key);
+            bool ok = v.IsArray() && v.ArrayLen() == 2;
+            for (int k = 0; ok && k < 2; ++k) {
+                ok = v.Get(k).IsNumber() && std::isfinite(v.Get(k).GetNumberAsDouble());
+                if (ok) (*out)[k] = float(v.Get(k).GetNumberAsDouble());
+            }
+            return ok || Fail(where + " " + key + " must have 2 finite numbers");
+        };
+        if (!pair("offset", &transform->offset) || !pair("scale", &transform->scale))
+            return false;
+        if (ext.Has("rotation")) {
+            double r;
+            if (!MemberNumber(ext, "rotation", &r) || !std::isfinite(r))
+                return Fail(where + " rotation must be a finite number");
+            transform->rotation = float(r);
+        }
+        if (ext.Has("texCoord")) {
+            double t;
+            int set = MemberNumber(ext, "texCoord", &t) ? AsIndex(t) : -2;
+            if (set < 0) return Fail(where + " texCoord must be an integer >= 0");
+            *texCoord = set;
+        }
+        return true;
     }
 
-    bool TextureInfo(const tinygltf::TextureInfo& info, bool srgb, const std::string& what,
-                     TextureRef* ref) {
+    // A core textureInfo (or normalTextureInfo) with its extensions.
+    template <class Info>
+    bool TextureInfo(const Info& info, bool srgb, const std::string& what, TextureRef* ref) {
         *ref = TextureRef{};
         if (info.index == -1) return true;
-        WarnTextureExtensions(info.extensions, what);
-        return TextureFor(info.index, info.texCoord, srgb, what, ref);
+        TextureTransform transform;
+        int texCoord = info.texCoord;
+        for (const auto& [name, ext] : info.extensions)
+            if (!TextureInfoExtension(name, ext, what, &transform, &texCoord)) return false;
+        if (!TextureFor(info.index, texCoord, srgb, what, ref)) return false;
+        ref->transform = transform;
+        return true;
     }
 
     bool Factor(const std::vector<double>& values, size_t n, const std::string& what,
@@ -626,12 +674,9 @@ private:
                 !TextureInfo(m.emissiveTexture, true, what + " emissiveTexture",
                              &out.emissiveTexture))
                 return false;
-            if (m.normalTexture.index != -1) {
-                WarnTextureExtensions(m.normalTexture.extensions, what + " normalTexture");
-                if (!TextureFor(m.normalTexture.index, m.normalTexture.texCoord, false,
-                                what + " normalTexture", &out.normalTexture))
-                    return false;
-            }
+            if (!TextureInfo(m.normalTexture, false, what + " normalTexture",
+                             &out.normalTexture))
+                return false;
             if (m.occlusionTexture.index != -1 &&
                 (m.occlusionTexture.index < 0 ||
                  size_t(m.occlusionTexture.index) >= model_.textures.size()))
@@ -906,6 +951,16 @@ private:
     }
 
     // --- meshes -----------------------------------------------------------------------------
+    bool MaterialUsesTexCoord1(int material) const {
+        if (material < 0 || size_t(material) >= scene_.materials.size()) return false;
+        const Material& m = scene_.materials[size_t(material)];
+        for (const TextureRef* r : {&m.baseColorTexture, &m.metallicRoughnessTexture,
+                                    &m.normalTexture, &m.emissiveTexture, &m.specularTexture,
+                                    &m.specularColorTexture})
+            if (r->Valid() && r->texCoord == 1) return true;
+        return false;
+    }
+
     bool MaterialHasNormalMap(int material) const {
         return material >= 0 && size_t(material) < scene_.materials.size() &&
                scene_.materials[size_t(material)].normalTexture.Valid();
@@ -979,13 +1034,19 @@ private:
                     }
             return true;
         };
+        // TEXCOORD_1 only when a texture of the material reads it.
+        const bool wantsUv1 = MaterialUsesTexCoord1(out->material);
         if (!optional("NORMAL", &out->normals) || !optional("TANGENT", &out->tangents) ||
-            !optional("TEXCOORD_0", &out->texCoords0))
+            !optional("TEXCOORD_0", &out->texCoords0) ||
+            (wantsUv1 && !optional("TEXCOORD_1", &out->texCoords1)))
             return false;
         for (const auto& [name, accessor] : prim.attributes)
             if (name != "POSITION" && name != "NORMAL" && name != "TANGENT" &&
-                name != "TEXCOORD_0")
+                name != "TEXCOORD_0" && !(wantsUv1 && name == "TEXCOORD_1"))
                 Warn(what + ": attribute " + name.substr(0, 32) + " ignored");
+        if (wantsUv1 && out->texCoords1.empty())
+            Warn(what + ": the material reads TEXCOORD_1, which the primitive does not have; "
+                        "using TEXCOORD_0");
 
         std::vector<uint32_t> vertices;
         if (prim.indices >= 0 || prim.indices < -1) {
@@ -1035,14 +1096,33 @@ private:
                 }
         }
         if (MaterialHasNormalMap(out->material) && out->tangents.empty()) {
-            if (out->texCoords0.empty()) {
-                Warn(what + ": normal map without TEXCOORD_0; normal map has no effect");
+            // The normal map's own UV set orients its tangent frame.
+            int set = scene_.materials[size_t(out->material)].normalTexture.texCoord;
+            if (set == 1 && out->texCoords1.empty()) set = 0;
+            if ((set == 0 ? out->texCoords0 : out->texCoords1).empty()) {
+                Warn(what + ": normal map without TEXCOORD_" + std::to_string(set) +
+                     "; normal map has no effect");
             } else {
                 if (out->normals.empty()) MakeFlatNormals(out);
-                GenerateTangents(out);
+                GenerateTangentsFrom(set, out);
             }
         }
         return true;
+    }
+
+    // GenerateTangents (tangents.h) reads texCoords0 and appends vertex copies where it splits
+    // vertices: run it on UV set `set` and give the copies the other set's values too.
+    static void GenerateTangentsFrom(int set, Mesh* mesh) {
+        const size_t n = mesh->positions.size();
+        const std::vector<uint32_t> before = mesh->indices;
+        if (set == 1) std::swap(mesh->texCoords0, mesh->texCoords1);
+        GenerateTangents(mesh);
+        if (set == 1) std::swap(mesh->texCoords0, mesh->texCoords1);
+        std::vector<glm::vec2>& carried = set == 1 ? mesh->texCoords0 : mesh->texCoords1;
+        if (carried.size() != n || mesh->positions.size() == n) return;
+        carried.resize(mesh->positions.size());
+        for (size_t i = 0; i < mesh->indices.size(); ++i)
+            if (mesh->indices[i] >= n) carried[mesh->indices[i]] = carried[before[i]];
     }
 
     // Unit normals; a zero or non-finite normal is replaced by the area-weighted face normal
@@ -1081,7 +1161,7 @@ private:
     // so every triangle gets its own three vertices.
     static void MakeFlatNormals(Mesh* mesh) {
         Mesh flat;
-        const bool uv = !mesh->texCoords0.empty();
+        const bool uv = !mesh->texCoords0.empty(), uv1 = !mesh->texCoords1.empty();
         flat.positions.reserve(mesh->indices.size());
         for (size_t f = 0; f + 2 < mesh->indices.size(); f += 3) {
             const uint32_t* idx = &mesh->indices[f];
@@ -1094,11 +1174,13 @@ private:
                 flat.positions.push_back(mesh->positions[idx[c]]);
                 flat.normals.push_back(fn);
                 if (uv) flat.texCoords0.push_back(mesh->texCoords0[idx[c]]);
+                if (uv1) flat.texCoords1.push_back(mesh->texCoords1[idx[c]]);
             }
         }
         mesh->positions = std::move(flat.positions);
         mesh->normals = std::move(flat.normals);
         mesh->texCoords0 = std::move(flat.texCoords0);
+        mesh->texCoords1 = std::move(flat.texCoords1);
         mesh->indices = std::move(flat.indices);
     }
 

@@ -16,6 +16,10 @@ MaterialSet::MaterialSet(const Scene& scene) : scene_(&scene), materials_(scene.
                      m.specularTexture.Valid() || m.specularColorTexture.Valid();
         p.normalMapped = m.normalTexture.Valid();
         p.emissiveTextured = m.emissiveTexture.Valid();
+        for (const TextureRef* r : {&m.baseColorTexture, &m.metallicRoughnessTexture,
+                                    &m.normalTexture, &m.specularTexture,
+                                    &m.specularColorTexture})
+            p.usesTexCoord1 = p.usesTexCoord1 || (r->Valid() && r->texCoord == 1);
         p.albedo = glm::vec3(m.baseColorFactor);
         p.bsdf = Bsdf(glm::vec3(m.baseColorFactor), m.metallicFactor, m.roughnessFactor,
                       m.specularFactor, m.specularColorFactor, m.ior);
@@ -31,20 +35,24 @@ MaterialSet::MaterialSet(const Scene& scene) : scene_(&scene), materials_(scene.
     }
 }
 
-glm::vec2 MaterialSet::TexCoord(const Triangle& tri, const glm::vec3& b) const {
+glm::vec2 MaterialSet::TexCoord(const Triangle& tri, const glm::vec3& b, int set) const {
     const Mesh& mesh = scene_->meshes[tri.mesh];
-    if (mesh.texCoords0.empty()) return glm::vec2(0.0f);
+    // A missing TEXCOORD_1 falls back to TEXCOORD_0 (the loader warned).
+    const std::vector<glm::vec2>& uv =
+        set == 1 && !mesh.texCoords1.empty() ? mesh.texCoords1 : mesh.texCoords0;
+    if (uv.empty()) return glm::vec2(0.0f);
     const uint32_t* idx = &mesh.indices[3 * size_t(tri.index)];
-    return b.x * mesh.texCoords0[idx[0]] + b.y * mesh.texCoords0[idx[1]] +
-           b.z * mesh.texCoords0[idx[2]];
+    return b.x * uv[idx[0]] + b.y * uv[idx[1]] + b.z * uv[idx[2]];
 }
 
-glm::vec4 MaterialSet::Texture(const TextureRef& ref, glm::vec2 uv) const {
+glm::vec4 MaterialSet::Texture(const TextureRef& ref, const glm::vec2 uv[2]) const {
     if (!ref.Valid() || ref.texture >= static_cast<int>(scene_->textures.size()))
         return glm::vec4(1.0f);
     const TextureImage& image = scene_->textures[ref.texture];
     if (image.texels.empty()) return glm::vec4(1.0f);
-    return SampleTexture(image, uv);
+    glm::vec2 st = uv[ref.texCoord == 1 ? 1 : 0];
+    if (!ref.transform.IsIdentity()) st = ref.transform.Apply(st);
+    return SampleTexture(image, st);
 }
 
 void MaterialSet::Shade(const SurfaceHit& hit, const Triangle& tri, ShadingPoint* sp) const {
@@ -53,8 +61,12 @@ void MaterialSet::Shade(const SurfaceHit& hit, const Triangle& tri, ShadingPoint
     const Mesh& mesh = scene_->meshes[tri.mesh];
     const uint32_t* idx = &mesh.indices[3 * size_t(tri.index)];
     const glm::vec3& b = hit.b;
-    glm::vec2 uv = (prep.textured || prep.normalMapped) ? TexCoord(tri, b) : glm::vec2(0.0f);
-    sp->uv = uv;
+    glm::vec2 uv[2] = {glm::vec2(0.0f), glm::vec2(0.0f)};
+    if (prep.textured || prep.normalMapped) {
+        uv[0] = TexCoord(tri, b, 0);
+        if (prep.usesTexCoord1) uv[1] = TexCoord(tri, b, 1);
+    }
+    sp->uv = uv[0];
 
     // Shading normal: interpolated vertex normals (or the geometric one), normal-mapped.
     glm::vec3 n = tri.n;
@@ -118,7 +130,9 @@ glm::vec3 MaterialSet::EmittedAt(const Triangle& tri, const glm::vec3& b, bool f
     const Prepared& prep = GetPrepared(tri.material);
     glm::vec3 le = prep.emission;
     if (!prep.emissiveTextured || IsBlack(le)) return le;
-    le *= glm::vec3(Texture(m.emissiveTexture, TexCoord(tri, b)));
+    glm::vec2 uv[2] = {TexCoord(tri, b, 0), glm::vec2(0.0f)};
+    if (m.emissiveTexture.texCoord == 1) uv[1] = TexCoord(tri, b, 1);
+    le *= glm::vec3(Texture(m.emissiveTexture, uv));
     return glm::max(le, glm::vec3(0.0f));
 }
 

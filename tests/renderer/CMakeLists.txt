@@ -19,3 +19,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scene/CMakeLists.txt)
   add_subdirectory(scene)  # the glTF loader's tests
 endif()
+# Texture filtering: MIP pyramids, trilinear lookups, the camera's pixel footprint,
+# KHR_texture_transform and TEXCOORD_1 (small glTF files written by the tests).
+find_package(nlohmann_json REQUIRED)
+tessera_add_gtest(renderer_texture_test
+  SOURCES texture_transform_test.cpp
+  LIBS tessera::renderer tessera::samplers OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

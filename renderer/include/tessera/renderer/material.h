@@ -52,13 +52,15 @@ class MaterialSet {
                    ? materials_[material]
                    : default_;
     }
-    glm::vec2 TexCoord(const Triangle& tri, const glm::vec3& b) const;
-    glm::vec4 Texture(const TextureRef& ref, glm::vec2 uv) const;
+    glm::vec2 TexCoord(const Triangle& tri, const glm::vec3& b, int set) const;
+    // uv: the hit's TEXCOORD_0 and TEXCOORD_1 (before the reference's transform).
+    glm::vec4 Texture(const TextureRef& ref, const glm::vec2 uv[2]) const;
 
     // Per material (index + 1; 0 = the default material): textures used, and the BSDF when
     // it is constant over the surface.
     struct Prepared {
         bool textured = false, normalMapped = false, emissiveTextured = false;
+        bool usesTexCoord1 = false;  // a surface texture (not emission) reads TEXCOORD_1
         Bsdf bsdf;
         glm::vec3 albedo{1.0f};
         glm::vec3 emission{0.0f};  // factor * strength

@@ -3,6 +3,7 @@
 // materials, textures, cameras and punctual lights. Filled by the glTF loader (gltf_loader.h);
 // plain data, no Embree here.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -11,10 +12,31 @@
 
 namespace tessera::renderer {
 
-// A texture reference of a material: image index into Scene::textures and UV set.
+// KHR_texture_transform of one texture reference: uv' = T(offset) * R(rotation) * S(scale) * uv,
+// with R = [cos r, sin r; -sin r, cos r] acting on (u, v). The extension's example text
+// decides the sign ("offset [0, 1], rotation pi/2, scale 0.5 uses the lower left quadrant
+// rotated clockwise"): u' = cos(r) u + sin(r) v, v' = -sin(r) u + cos(r) v. (Read as
+// column-major GLSL, the matrix printed in the extension's draft README turns the other way.)
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+    bool IsIdentity() const {
+        return offset == glm::vec2(0.0f) && rotation == 0.0f && scale == glm::vec2(1.0f);
+    }
+    // The linear part R * S (glm: column-major, so m[0] is the image of (1, 0)).
+    glm::mat2 Linear() const {
+        float c = std::cos(rotation), s = std::sin(rotation);
+        return glm::mat2(glm::vec2(c, -s) * scale.x, glm::vec2(s, c) * scale.y);
+    }
+    glm::vec2 Apply(glm::vec2 uv) const { return Linear() * uv + offset; }
+};
+
+// A texture reference of a material: image index into Scene::textures, UV set and transform.
 struct TextureRef {
     int texture = -1;  // -1: none
-    int texCoord = 0;  // TEXCOORD_n (only 0 is guaranteed to be loaded)
+    int texCoord = 0;  // 0: Mesh::texCoords0, 1: Mesh::texCoords1 (the loader maps n >= 2 to 0)
+    TextureTransform transform;  // KHR_texture_transform (identity when absent)
     bool Valid() const { return texture >= 0; }
 };
 
@@ -48,6 +70,7 @@ struct Mesh {
     std::vector<glm::vec3> normals;
     std::vector<glm::vec4> tangents;     // xyz tangent, w handedness
     std::vector<glm::vec2> texCoords0;
+    std::vector<glm::vec2> texCoords1;   // loaded only when a texture of the material uses it
     std::vector<uint32_t> indices;       // 3 per triangle (non-indexed primitives are expanded)
     int material = -1;                   // -1: the default material (white, roughness 1)
     size_t TriangleCount() const { return indices.size() / 3; }
@@ -58,6 +81,7 @@ struct TextureImage {
     std::string name;
     int width = 0, height = 0;
     std::vector<glm::vec4> texels;       // row 0 = top of the image (glTF: v = 0 at the top)
+                                         // (MIP levels: MipMap in texture.h, built per render)
     enum class Wrap { Repeat, ClampToEdge, MirroredRepeat };
     Wrap wrapS = Wrap::Repeat, wrapT = Wrap::Repeat;
 };
