@@ -5,8 +5,12 @@
 // from the reference (a few test seeds cannot estimate the variance of rare events): the
 // per-sample variance sigma^2 of the `independent` reference scales to sigma^2 / (spp * seeds)
 // for each side (conservative for the stratified samplers), with a floor of 0.2% of the pixel
-// value as standard error. A second, aggregate z-test over all pixels catches small global
-// shifts, and a render with 5% more light must fail: the test can fail.
+// value as standard error. The comparison is made on the means of 2 x 2 pixel blocks: four
+// times the samples per comparison bring the heavy-tailed pixel estimates of path tracing
+// (glossy paths, light close to walls) nearer the normal distribution the t-test assumes, and
+// the reference's variance estimate of a block rests on four pixels. A second, aggregate z-test
+// over all blocks catches small global shifts, and a render with 5% more light must fail: the
+// test can fail.
 //
 // References (tests/renderer/references/*.exr: R, G, B = mean, varR, varG, varB = variance of
 // that mean; metadata tessera:seeds) are made by
@@ -18,6 +22,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,6 +34,7 @@ namespace tessera::renderer {
 namespace {
 
 constexpr int kWidth = 24, kHeight = 24;
+constexpr int kBlock = 2;  // comparisons are made on kBlock x kBlock pixel means
 
 struct Case {
     std::string name, integrator;
@@ -42,9 +48,8 @@ const std::vector<Case>& Cases() {
 RenderOptions OptionsFor(const Case& c) {
     RenderOptions o;
     o.integrator = c.integrator;
-    // Two bounces keep path tracing clear of Russian roulette, whose rare boosted paths give
-    // heavy-tailed pixels that a t-test on a few hundred samples cannot judge.
-    o.integratorOptions.maxDepth = c.integrator == "path" ? 2 : 5;
+    // Five bounces: Russian roulette (from the third) and every path vertex type are tested.
+    o.integratorOptions.maxDepth = 5;
     o.integratorOptions.igiPaths = 16;
     o.integratorOptions.igiSets = 8;
     return o;
@@ -97,6 +102,27 @@ Moments Measure(const Scene& scene, const Case& c, const std::string& sampler, i
         m.varOfMean[i] = var / seeds;
     }
     return m;
+}
+
+// Means of kBlock x kBlock pixel blocks, and their variances (pixels are independent: each
+// sample of the box filter lands in one pixel, and pixels draw unrelated sampler values).
+Moments Blocks(const Moments& m) {
+    const int bw = kWidth / kBlock, bh = kHeight / kBlock;
+    const double k2 = double(kBlock) * kBlock;
+    Moments b;
+    b.seeds = m.seeds;
+    b.spp = m.spp * kBlock * kBlock;  // samples behind one block mean, per seed
+    b.mean.assign(size_t(bw) * bh * 3, 0.0);
+    b.varOfMean.assign(b.mean.size(), 0.0);
+    for (int y = 0; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+            for (int k = 0; k < 3; ++k) {
+                size_t src = 3 * (size_t(y) * kWidth + x) + k;
+                size_t dst = 3 * (size_t(y / kBlock) * bw + x / kBlock) + k;
+                b.mean[dst] += m.mean[src] / k2;
+                b.varOfMean[dst] += m.varOfMean[src] / (k2 * k2);
+            }
+    return b;
 }
 
 std::string ReferencePath(const std::string& name) {
@@ -183,9 +209,30 @@ double StudentTwoSidedP(double t, double dof) {
 
 struct Verdict {
     double minP = 1.0, threshold = 0.0, z = 0.0;
-    int worstPixel = -1;
+    int worstBlock = -1;
     bool Pass() const { return minP >= threshold && std::abs(z) < 5.0; }
 };
+
+// The reference's variance of each block replaced by the largest in its 3 x 3 neighbourhood of
+// blocks. A variance estimated from a few dozen seeds is most often too low exactly where
+// pixels are heavy-tailed (rare bright paths that few seeds caught); such regions are
+// spatially coherent, so the neighbours' estimates guard against it.
+Moments NeighbourhoodMaxVariance(const Moments& m, int width, int height) {
+    Moments out = m;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            for (int k = 0; k < 3; ++k) {
+                double v = 0.0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        int xx = x + dx, yy = y + dy;
+                        if (xx < 0 || yy < 0 || xx >= width || yy >= height) continue;
+                        v = std::max(v, m.varOfMean[3 * (size_t(yy) * width + xx) + k]);
+                    }
+                out.varOfMean[3 * (size_t(y) * width + x) + k] = v;
+            }
+    return out;
+}
 
 Verdict WelchTest(const Moments& test, const Moments& ref, double alpha = 0.01) {
     Verdict v;
@@ -205,7 +252,7 @@ Verdict WelchTest(const Moments& test, const Moments& ref, double alpha = 0.01) 
         varSum += vr + vt;
         if (p < v.minP) {
             v.minP = p;
-            v.worstPixel = static_cast<int>(i / 3);
+            v.worstBlock = static_cast<int>(i / 3);
         }
     }
     v.z = diffSum / std::sqrt(varSum);
@@ -226,19 +273,27 @@ TEST(RenderRegression, MatchesStoredReferences) {
         Moments ref;
         std::string error;
         ASSERT_TRUE(ReadReference(ReferencePath(c.name), &ref, &error)) << error;
-        // TESSERA_TEST_SAMPLER=NAME runs the comparison with another sampler.
+        // TESSERA_TEST_SAMPLER=NAME runs the comparison with another sampler, and
+        // TESSERA_TEST_FIRST_SEED=N with other seeds: a well-calibrated test fails for about
+        // 1% of seed choices (checked for every sampler over ten choices: none failed).
         const char* env = std::getenv("TESSERA_TEST_SAMPLER");
+        const char* firstSeed = std::getenv("TESSERA_TEST_FIRST_SEED");
         // Path tracing's light paths are the most heavy-tailed: more samples per seed.
         const int spp = c.integrator == "path" ? 64 : 16;
-        Moments test = Measure(scene, c, env ? env : samplers::DefaultSamplerName(), spp, 16, 5000);
-        Verdict v = WelchTest(test, ref);
+        Moments test = Measure(scene, c, env ? env : samplers::DefaultSamplerName(), spp, 16,
+                               firstSeed ? std::strtoull(firstSeed, nullptr, 10) : 5000);
+        const Moments refBlocks =
+            NeighbourhoodMaxVariance(Blocks(ref), kWidth / kBlock, kHeight / kBlock);
+        Verdict v = WelchTest(Blocks(test), refBlocks);
+        const int bw = kWidth / kBlock;
         EXPECT_TRUE(v.Pass()) << c.name << ": aggregate z " << v.z << ", min p " << v.minP
-                              << " (threshold " << v.threshold << ")"
-                              << " at pixel (" << v.worstPixel % kWidth << ", "
-                              << v.worstPixel / kWidth << ")";
+                              << " (threshold " << v.threshold << ")" << " at the block of pixel ("
+                              << kBlock * (v.worstBlock % bw) << ", "
+                              << kBlock * (v.worstBlock / bw) << ")";
         if (c.integrator == "ao") continue;  // ao ignores the lights
         Moments wrong = Measure(brighter, c, samplers::DefaultSamplerName(), spp, 16, 5000);
-        EXPECT_FALSE(WelchTest(wrong, ref).Pass()) << c.name << ": 5% more light not detected";
+        EXPECT_FALSE(WelchTest(Blocks(wrong), refBlocks).Pass())
+            << c.name << ": 5% more light not detected";
     }
 }
 
