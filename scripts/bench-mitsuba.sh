@@ -4,11 +4,14 @@
 #
 #   bash scripts/bench-mitsuba.sh [--scene scenes/cornell-box/cornell_box.gltf] [--res 256x256]
 #        [--spp 64] [--max-depth 5] [--threads 2] [--runs 5] [--variant llvm_ad_rgb]
+#        [--sampler independent|sobol|stratified]
 #
 # Set-up (first run only): a virtual environment .venv-mitsuba/ in the repository (git-ignored)
 # with the Mitsuba 3 wheel (MITSUBA_SPEC, default mitsuba==3.9.1), and Debian's libllvm19 for
 # Dr.Jit's LLVM back end (installed with apt-get when missing; LLVM 15 crashes). The scene is
-# exported by scripts/mitsuba_export.py (see there for what is matched and how).
+# exported by scripts/mitsuba_export.py (see there for what is matched and how). Both renderers
+# use the same kind of sampler: independent (the default) on both sides, or tessera's sobol
+# against Mitsuba's ldsampler, stratified against stratified.
 #
 # Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded);
 # Mitsuba is timed around mi.render() + evaluation on a loaded scene. Mitsuba's first render
@@ -26,12 +29,13 @@ DEPTH=5
 THREADS=2
 RUNS=5
 VARIANT=llvm_ad_rgb
+SAMPLER=independent
 TOOL="${TESSERA_TOOL:-build/tools/tessera}"
 VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
 OUT="${BENCH_OUT:-out/bench}"
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scene) SCENE="$2"; shift 2 ;;
@@ -41,12 +45,15 @@ while [[ $# -gt 0 ]]; do
     --threads) THREADS="$2"; shift 2 ;;
     --runs) RUNS="$2"; shift 2 ;;
     --variant) VARIANT="$2"; shift 2 ;;
+    --sampler) SAMPLER="$2"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "bench-mitsuba.sh: unknown option '$1'" >&2; usage 2 >&2 ;;
   esac
 done
 [[ -f "$SCENE" ]] || { echo "bench-mitsuba.sh: --scene $SCENE: no such file" >&2; exit 1; }
 [[ -x "$TOOL" ]] || { echo "bench-mitsuba.sh: $TOOL not built (bash scripts/build.sh)" >&2; exit 1; }
+[[ "$SAMPLER" =~ ^(independent|sobol|stratified)$ ]] ||
+  { echo "bench-mitsuba.sh: --sampler $SAMPLER: one of independent, sobol, stratified" >&2; exit 1; }
 [[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --runs $RUNS: must be >= 1" >&2; exit 1; }
 
 # --- set-up: libLLVM 19 and the virtual environment -------------------------------------------
@@ -71,17 +78,18 @@ PY="$VENV/bin/python"
 name="$(basename "${SCENE%.*}")"
 mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
-  -o "$OUT/mitsuba/$name.xml" >&2
+  --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
 
 median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 
 # --- tessera ----------------------------------------------------------------------------------
-echo "tessera: $TOOL render $SCENE --res $RES --spp $SPP --max-depth $DEPTH --threads $THREADS ($RUNS runs)" >&2
+echo "tessera: $TOOL render $SCENE --res $RES --spp $SPP --max-depth $DEPTH --threads $THREADS --sampler $SAMPLER ($RUNS runs)" >&2
 t_times=(); t_sps=(); t_rps=(); t_cpus=()
 for ((i = 0; i < RUNS; ++i)); do
   # Also the process's CPU seconds (user + sys): less inflated by a loaded machine.
   log="$( { TIMEFORMAT='cpu %U %S'; time "$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" \
-           --max-depth "$DEPTH" --threads "$THREADS" -o "$OUT/tessera-$name.exr"; } 2>&1 )"
+           --max-depth "$DEPTH" --threads "$THREADS" --sampler "$SAMPLER" \
+           -o "$OUT/tessera-$name.exr"; } 2>&1 )"
   line="$(grep -E 'M samples/s' <<<"$log" | tail -1)"
   cpu="$(grep -E '^cpu ' <<<"$log" | tail -1 | awk '{print $2 + $3}')"
   # "<file>: WxH, N spp, sampler, integrator: T s, S M samples/s, R M rays/s"
@@ -144,8 +152,8 @@ EOF
 awk -v scene="$SCENE" -v res="$RES" -v spp="$SPP" -v depth="$DEPTH" -v threads="$THREADS" \
     -v runs="$RUNS" -v tmed="$T_MED" -v tsps="$T_SPS" -v trps="$T_RPS" -v mmed="$M_MED" \
     -v mcold="$M_COLD" -v samples="$SAMPLES" -v variant="$VARIANT" -v mver="$M_VERSION" \
-    -v tcpu="$T_CPU" -v mcpu="$M_CPU" 'BEGIN {
-  printf "scene %s, %s, %d spp, max depth %d, %d threads, median of %d runs\n", scene, res, spp, depth, threads, runs
+    -v tcpu="$T_CPU" -v mcpu="$M_CPU" -v sampler="$SAMPLER" 'BEGIN {
+  printf "scene %s, %s, %d spp, max depth %d, %d threads, sampler %s, median of %d runs\n", scene, res, spp, depth, threads, sampler, runs
   printf "  tessera            %8.3f s  %6.3f M samples/s  %6.2f M rays/s  CPU %.3f s (whole process)\n", tmed, tsps, trps, tcpu
   printf "  mitsuba %-11s%8.3f s  %6.3f M samples/s  CPU %.3f s (render only; cold, with JIT: %.3f s; mitsuba %s)\n", variant, mmed, samples / mmed / 1e6, mcpu, mcold, mver
   printf "  ratio mitsuba/tessera: wall time %.2f, CPU time %.2f (above 1: tessera is faster)\n", mmed / tmed, mcpu / tcpu

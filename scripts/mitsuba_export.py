@@ -23,7 +23,9 @@ What is exported, matching what tessera renders:
     segments: 1 = emitters seen directly, 2 = direct light; tessera counts bounces: 1 = direct
     light) and rr_depth 3 (tessera starts Russian roulette at the third bounce);
   * film hdrfilm of the same resolution with a Gaussian filter of stddev 0.5 (tessera's default
-    filter is a Gaussian of sigma 0.5), sampler `independent` with the same spp.
+    filter is a Gaussian of sigma 0.5), and the same spp with the Mitsuba sampler that matches
+    tessera's --sampler: `independent` for independent, `ldsampler` (padded (0,2)-sequences,
+    Kollig and Keller) for sobol, `stratified` for stratified (SAMPLERS below).
 
 Only the Python standard library and numpy are needed for the export (numpy comes with the
 Mitsuba wheel); the module's export_scene() is also used by scripts/bench-mitsuba.sh.
@@ -205,7 +207,11 @@ def default_camera(lo, hi, aspect):
     return origin, np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0]), DEFAULT_YFOV
 
 
-def export_scene(gltf_path, width, height, spp, max_depth, out_xml):
+# tessera --sampler -> the Mitsuba 3 sampler built on the same idea.
+SAMPLERS = {"independent": "independent", "sobol": "ldsampler", "stratified": "stratified"}
+
+
+def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="independent"):
     """Writes out_xml (+ PLY meshes beside it); returns a short summary dict."""
     doc, buffers = load_gltf(gltf_path)
     out_dir = os.path.dirname(os.path.abspath(out_xml))
@@ -295,7 +301,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml):
     <string name="fov_axis" value="y"/>
     <float name="near_clip" value="{max(1e-4 * np.linalg.norm(hi - lo), 1e-6):.6g}"/>
     <transform name="to_world"><lookat origin="{vec(origin)}" target="{vec(target)}" up="{vec(up)}"/></transform>
-    <sampler type="independent"><integer name="sample_count" value="{spp}"/></sampler>
+    <sampler type="{SAMPLERS[sampler]}"><integer name="sample_count" value="{spp}"/></sampler>
     <film type="hdrfilm">
       <integer name="width" value="{width}"/><integer name="height" value="{height}"/>
       <rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>
@@ -317,6 +323,8 @@ def main():
     ap.add_argument("--spp", type=int, default=64, help="samples per pixel (default 64)")
     ap.add_argument("--max-depth", type=int, default=5,
                     help="tessera's --max-depth (bounces; default 5)")
+    ap.add_argument("--sampler", default="independent", choices=sorted(SAMPLERS),
+                    help="tessera's --sampler; exported as its Mitsuba counterpart")
     ap.add_argument("-o", "--output", required=True, help="Mitsuba XML scene to write")
     a = ap.parse_args()
     try:
@@ -327,7 +335,7 @@ def main():
         sys.exit(f"mitsuba_export.py: --res/--spp/--max-depth: bad value ({a.res}, {a.spp}, "
                  f"{a.max_depth})")
     try:
-        info = export_scene(a.scene, w, h, a.spp, a.max_depth, a.output)
+        info = export_scene(a.scene, w, h, a.spp, a.max_depth, a.output, a.sampler)
     except (OSError, ExportError, KeyError, json.JSONDecodeError) as e:
         sys.exit(f"mitsuba_export.py: {e}")
     print(f"{a.output}: {info['shapes']} shapes, {info['triangles']} triangles, "
