@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tessera/renderer/camera_setup.h"
 #include "tessera/renderer/sampling.h"
@@ -43,7 +44,66 @@ bool RenderCamera::Setup(const Scene& scene, const EmbreeScene& accel,
     }
     invWidth_ = 1.0f / float(resolution.x);
     invHeight_ = 1.0f / float(resolution.y);
+
+    eye_ = glm::vec3(toWorld_[3]);
+    right_ = glm::normalize(dirToWorld_ * glm::vec3(1.0f, 0.0f, 0.0f));
+    down_ = glm::normalize(dirToWorld_ * glm::vec3(0.0f, -1.0f, 0.0f));
+    forward_ = glm::normalize(dirToWorld_ * glm::vec3(0.0f, 0.0f, -1.0f));
+    if (ortho_) {
+        posX_ = 2.0f * halfX_ * invWidth_;
+        posY_ = 2.0f * halfY_ * invHeight_;
+        minDirX_ = minDirY_ = 0.0f;
+    } else {
+        // As pbrt's FindMinimumDifferentials: the smallest change of the unit direction per
+        // pixel step, over points along the film's diagonal (the film's corners for a pinhole).
+        auto direction = [&](float x, float y) {
+            return glm::normalize(glm::vec3((2.0f * x * invWidth_ - 1.0f) * tanX_,
+                                            (1.0f - 2.0f * y * invHeight_) * tanY_, -1.0f));
+        };
+        minDirX_ = minDirY_ = std::numeric_limits<float>::infinity();
+        const int n = 512;
+        for (int i = 0; i < n; ++i) {
+            float x = float(i) / float(n - 1) * float(resolution.x);
+            float y = float(i) / float(n - 1) * float(resolution.y);
+            glm::vec3 d = direction(x, y);
+            minDirX_ = std::min(minDirX_, glm::length(direction(x + 1.0f, y) - d));
+            minDirY_ = std::min(minDirY_, glm::length(direction(x, y + 1.0f) - d));
+        }
+        posX_ = posY_ = 0.0f;
+    }
     return true;
+}
+
+float RenderCamera::FootprintScale(int samplesPerPixel) {
+    return std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, samplesPerPixel))));
+}
+
+void RenderCamera::ApproximateDpDxy(const glm::vec3& p, const glm::vec3& n, int samplesPerPixel,
+                                    glm::vec3* dpdx, glm::vec3* dpdy) const {
+    // The ray towards p, and its neighbours one pixel step away in x and in y.
+    glm::vec3 w, o = eye_, ox = eye_, oy = eye_, wx, wy;
+    if (ortho_) {
+        w = forward_;
+        o = p - w * glm::dot(p - eye_, w);
+        ox = o + right_ * posX_;
+        oy = o + down_ * posY_;
+        wx = wy = w;
+    } else {
+        w = glm::normalize(p - eye_);
+        // The unit direction turns towards the camera's right (down) vector as seen from w.
+        glm::vec3 ex = right_ - w * glm::dot(w, right_), ey = down_ - w * glm::dot(w, down_);
+        float lx = glm::length(ex), ly = glm::length(ey);
+        wx = w + (lx > 0.0f ? ex / lx : ex) * minDirX_;
+        wy = w + (ly > 0.0f ? ey / ly : ey) * minDirY_;
+    }
+    // Where the neighbouring rays meet the tangent plane dot(n, x - p) = 0.
+    auto onPlane = [&](const glm::vec3& origin, const glm::vec3& dir) {
+        float t = glm::dot(n, p - origin) / glm::dot(n, dir);
+        return origin + t * dir;
+    };
+    const float scale = FootprintScale(samplesPerPixel);
+    *dpdx = scale * (onPlane(ox, wx) - p);
+    *dpdy = scale * (onPlane(oy, wy) - p);
 }
 
 Ray RenderCamera::Generate(samplers::Point2f pFilm, glm::vec2 uLens) const {

@@ -41,6 +41,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     const FilmOptions& filmOptions = film->Options();
     RenderCamera camera;
     if (!camera.Setup(scene, accel, filmOptions.resolution, options.camera, error)) return false;
+    materials.SetFootprintCamera(&camera, sampler.SamplesPerPixel());  // texture filtering
     SceneContext context{&scene, &accel, &materials, &lights};
     if (!integrator->Preprocess(context, error)) return false;
 

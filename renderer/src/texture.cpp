@@ -8,6 +8,8 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 namespace tessera::renderer {
 
@@ -43,6 +45,43 @@ float ReduceCoordinate(float t, TextureImage::Wrap wrap) {
     default:
         return t - std::floor(t);
     }
+}
+
+// One output texel of a 1D box reduction: up to three source texels with their weights.
+struct BoxTaps {
+    int first = 0, count = 0;
+    float weight[3] = {0.0f, 0.0f, 0.0f};
+};
+
+// The ceil(n / 2) output texels of a row of n: output k covers [k r, (k + 1) r) of the source
+// with r = n / ceil(n / 2) in (1, 2] source texels and weighs each source texel by its overlap
+// (exactly 1/2, 1/2 for even n).
+std::vector<BoxTaps> BoxReduction(int n) {
+    const int m = n > 1 ? (n + 1) / 2 : 1;
+    const double r = double(n) / double(m);
+    std::vector<BoxTaps> taps(static_cast<size_t>(m));
+    for (int k = 0; k < m; ++k) {
+        const double lo = k * r, hi = (k + 1) * r;
+        BoxTaps& t = taps[size_t(k)];
+        t.first = int(std::floor(lo));
+        for (int i = t.first; i < n && double(i) < hi && t.count < 3; ++i) {
+            double overlap = std::min(hi, double(i + 1)) - std::max(lo, double(i));
+            t.weight[t.count++] = float(overlap / r);
+        }
+    }
+    return taps;
+}
+
+// Runs body(begin, end) over [0, n), in parallel when the work is large (the result of each
+// index does not depend on the split).
+template <class Body>
+void ForRows(int n, size_t texelsPerRow, const Body& body) {
+    if (size_t(n) * texelsPerRow < (size_t(1) << 16)) {
+        body(0, n);
+        return;
+    }
+    tbb::parallel_for(tbb::blocked_range<int>(0, n, 16),
+                      [&](const tbb::blocked_range<int>& r) { body(r.begin(), r.end()); });
 }
 
 std::string LowerExtension(const std::string& name) {
@@ -93,6 +132,81 @@ glm::vec4 SampleTexture(const TextureImage& image, glm::vec2 uv) {
     glm::vec4 t00 = TexelAt(image, x0, y0), t10 = TexelAt(image, x0 + 1, y0);
     glm::vec4 t01 = TexelAt(image, x0, y0 + 1), t11 = TexelAt(image, x0 + 1, y0 + 1);
     return (1.0f - fy) * ((1.0f - fx) * t00 + fx * t10) + fy * ((1.0f - fx) * t01 + fx * t11);
+}
+
+TextureImage DownsampleBox(const TextureImage& image) {
+    const int w = image.width, h = image.height;
+    if (w <= 1 && h <= 1) return image;
+    const std::vector<BoxTaps> tx = BoxReduction(w), ty = BoxReduction(h);
+    const int w2 = int(tx.size()), h2 = int(ty.size());
+    // Separable: rows first (w -> w2), then columns (h -> h2).
+    std::vector<glm::vec4> rows(size_t(w2) * size_t(h));
+    ForRows(h, size_t(w2), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const glm::vec4* src = &image.texels[size_t(y) * size_t(w)];
+            for (int x = 0; x < w2; ++x) {
+                const BoxTaps& t = tx[size_t(x)];
+                glm::vec4 sum(0.0f);
+                for (int i = 0; i < t.count; ++i) sum += t.weight[i] * src[t.first + i];
+                rows[size_t(y) * size_t(w2) + size_t(x)] = sum;
+            }
+        }
+    });
+    TextureImage out;
+    out.name = image.name;
+    out.width = w2;
+    out.height = h2;
+    out.wrapS = image.wrapS;
+    out.wrapT = image.wrapT;
+    out.texels.resize(size_t(w2) * size_t(h2));
+    ForRows(h2, size_t(w2) * 2, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const BoxTaps& t = ty[size_t(y)];
+            glm::vec4* dst = &out.texels[size_t(y) * size_t(w2)];
+            for (int x = 0; x < w2; ++x) dst[x] = glm::vec4(0.0f);
+            for (int i = 0; i < t.count; ++i) {
+                const glm::vec4* src = &rows[size_t(t.first + i) * size_t(w2)];
+                for (int x = 0; x < w2; ++x) dst[x] += t.weight[i] * src[x];
+            }
+        }
+    });
+    return out;
+}
+
+MipMap::MipMap(const TextureImage& image) {
+    if (image.width <= 0 || image.height <= 0 ||
+        image.texels.size() != size_t(image.width) * size_t(image.height))
+        return;
+    base_ = &image;
+    int levels = 0;
+    for (int w = image.width, h = image.height; w > 1 || h > 1; w = (w + 1) / 2, h = (h + 1) / 2)
+        ++levels;
+    levels_.reserve(size_t(levels));
+    for (int i = 0; i < levels; ++i)
+        levels_.push_back(DownsampleBox(i == 0 ? image : levels_.back()));
+}
+
+float MipMap::Lod(const TextureFootprint& footprint) const {
+    if (!base_) return 0.0f;
+    const glm::vec2 size(float(base_->width), float(base_->height));
+    const glm::vec2 dx = footprint.duvdx * size, dy = footprint.duvdy * size;
+    const float rho2 = std::max(glm::dot(dx, dx), glm::dot(dy, dy));
+    if (std::isnan(rho2)) return 0.0f;
+    return 0.5f * std::log2(rho2);  // log2 of the longer vector; -inf for a zero footprint
+}
+
+glm::vec4 MipMap::Trilinear(glm::vec2 uv, float lod) const {
+    const int n = Levels();
+    if (n == 0) return glm::vec4(1.0f);
+    if (!(lod > 0.0f)) return SampleTexture(*base_, uv);  // also NaN
+    if (lod >= float(n - 1)) return SampleTexture(Level(n - 1), uv);
+    const int level = int(lod);
+    const float t = lod - float(level);
+    return (1.0f - t) * SampleTexture(Level(level), uv) + t * SampleTexture(Level(level + 1), uv);
+}
+
+glm::vec4 SampleTexture(const MipMap& mipmap, glm::vec2 uv, const TextureFootprint& footprint) {
+    return mipmap.Filter(uv, footprint);
 }
 
 bool DecodeTextureImage(const unsigned char* data, size_t size, const std::string& nameHint,

@@ -29,6 +29,20 @@ class RenderCamera {
     Ray Generate(samplers::Point2f pFilm, glm::vec2 uLens) const;
     const Camera& Parameters() const { return camera_; }
 
+    // pbrt-v4's Camera::Approximate_dp_dxy, the texture footprint of every hit (not only of
+    // camera rays): how a surface point p with normal n moves within its tangent plane per
+    // pixel step in x and y (y down the image). The camera's smallest per-pixel ray
+    // differentials over the film (found in Setup; for a pinhole or thin lens the change of
+    // the unit direction through the lens centre, for an orthographic camera the pixel spacing)
+    // are placed on the ray towards p and intersected with the tangent plane. The result is
+    // scaled by FootprintScale(samplesPerPixel): with n samples a pixel's samples are about
+    // 1/sqrt(n) pixels apart, so the filter need not be wider than that (pbrt's 1/8 floor
+    // keeps some filtering at high sample counts). Infinite when the plane is seen edge-on.
+    void ApproximateDpDxy(const glm::vec3& p, const glm::vec3& n, int samplesPerPixel,
+                          glm::vec3* dpdx, glm::vec3* dpdy) const;
+    // max(1/8, 1/sqrt(samplesPerPixel)).
+    static float FootprintScale(int samplesPerPixel);
+
   private:
     Camera camera_;
     glm::mat4 toWorld_{1.0f};
@@ -37,6 +51,11 @@ class RenderCamera {
     float lensRadius_ = 0.0f, focusDistance_ = 1.0f;
     float invWidth_ = 1.0f, invHeight_ = 1.0f;
     bool ortho_ = false;
+    // For ApproximateDpDxy: world-space frame and the smallest differentials per pixel step.
+    glm::vec3 eye_{0.0f}, right_{1.0f, 0.0f, 0.0f}, down_{0.0f, -1.0f, 0.0f};
+    glm::vec3 forward_{0.0f, 0.0f, -1.0f};
+    float minDirX_ = 0.0f, minDirY_ = 0.0f;  // perspective: change of the unit direction
+    float posX_ = 0.0f, posY_ = 0.0f;        // orthographic: change of the origin
 };
 
 }  // namespace tessera::renderer
