@@ -23,5 +23,5 @@ endif()
 # KHR_texture_transform and TEXCOORD_1 (small glTF files written by the tests).
 find_package(nlohmann_json REQUIRED)
 tessera_add_gtest(renderer_texture_test
-  SOURCES texture_transform_test.cpp
+  SOURCES texture_transform_test.cpp mipmap_test.cpp texture_footprint_test.cpp
   LIBS tessera::renderer tessera::samplers OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
