@@ -5,6 +5,7 @@
 //       [--camera 0] [--crop x0,y0,x1,y1] [--filter gaussian] [--aovs] [--exposure 0]
 //       [--envmap sky.exr | --background r,g,b] [--aperture R --focus-distance D]
 //       [--light-samples 1 --bsdf-samples 1] [--ao-radius R] [--igi-paths 64 --igi-sets 16]
+//       [--light-sampler bvh|power]
 //
 // Every input is checked before rendering (scene loads, names, counts, output path); errors
 // are one line naming the flag or file. Progress on stderr; the last line on stdout gives time,
@@ -25,6 +26,7 @@
 #include "tessera/renderer/filter.h"
 #include "tessera/renderer/gltf_loader.h"
 #include "tessera/renderer/integrator.h"
+#include "tessera/renderer/lights.h"
 #include "tessera/renderer/render.h"
 #include "tessera/samplers/registry.h"
 
@@ -56,6 +58,7 @@ struct RenderCommandOptions {
     int igiPaths = 64;
     int igiSets = 16;
     float igiClamp = 0.0f;
+    std::string lightSampler = "bvh";
 };
 
 std::vector<double> ParseNumbers(const std::string& text, size_t count, const std::string& flag,
@@ -112,6 +115,13 @@ void RunRender(const RenderCommandOptions& o) {
     std::vector<double> bg = ParseNumbers(o.background, 3, "--background", "r,g,b radiance");
     if (bg[0] < 0 || bg[1] < 0 || bg[2] < 0)
         throw CommandError("--background " + o.background + ": values must be >= 0");
+    if (!renderer::IsLightSamplerName(o.lightSampler)) {
+        std::string names;
+        for (const std::string& n : renderer::ListLightSamplers())
+            names += (names.empty() ? "" : ", ") + n;
+        throw CommandError("--light-sampler " + o.lightSampler + ": unknown light sampler (" +
+                           names + ")");
+    }
     if (!o.envmap.empty()) {
         std::error_code ec;
         if (!fs::is_regular_file(o.envmap, ec))
@@ -133,6 +143,7 @@ void RunRender(const RenderCommandOptions& o) {
     options.camera.focusDistance = o.focusDistance;
     options.lights.envmap = o.envmap;
     options.lights.background = glm::vec3(float(bg[0]), float(bg[1]), float(bg[2]));
+    options.lights.sampler = o.lightSampler;
     options.threads = o.threads;
     if (!renderer::CreateIntegrator(o.integrator, options.integratorOptions, &error))
         throw CommandError(error);
@@ -226,6 +237,9 @@ void AddRenderCommand(CLI::App& app) {
     cmd->add_option("--bsdf-samples", o->bsdfSamples, "direct, igi: BSDF samples per sample");
     cmd->add_option("--ao-radius", o->aoRadius,
                     "ao: occlusion distance; <= 0: a quarter of the scene's bounding radius");
+    cmd->add_option("--light-sampler", o->lightSampler,
+                    "Light selection: bvh (by importance at the shading point, pbrt-v4's light "
+                    "BVH) or power (by power alone)");
     cmd->add_option("--igi-paths", o->igiPaths, "igi: light paths per VPL set");
     cmd->add_option("--igi-sets", o->igiSets, "igi: number of VPL sets");
     cmd->add_option("--igi-clamp", o->igiClamp,

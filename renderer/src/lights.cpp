@@ -27,6 +27,16 @@ glm::vec3 LatLongToDirection(glm::vec2 uv, float* sinTheta) {
 
 }  // namespace
 
+const std::vector<std::string>& ListLightSamplers() {
+    static const std::vector<std::string> names = {"bvh", "power"};
+    return names;
+}
+
+bool IsLightSamplerName(const std::string& name) {
+    const std::vector<std::string>& names = ListLightSamplers();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 // ---------------------------------------------------------------------------------------------
 // Environment
 
@@ -130,13 +140,22 @@ float Environment::Pdf(const glm::vec3& wi) const {
 
 bool LightSet::Build(const Scene& scene, EmbreeScene* accel, const MaterialSet& materials,
                      const LightOptions& options, std::string* error) {
+    if (!IsLightSamplerName(options.sampler)) {
+        std::string names;
+        for (const std::string& n : ListLightSamplers()) names += (names.empty() ? "" : ", ") + n;
+        *error = "unknown light sampler '" + options.sampler + "' (valid: " + names + ")";
+        return false;
+    }
+    useBvh_ = options.sampler == "bvh";
     accel_ = accel;
     materials_ = &materials;
     lights_.clear();
+    infinite_.clear();
     environmentLight_ = -1;
     sceneCenter_ = accel->Center();
     sceneRadius_ = accel->Radius();
     std::vector<float> power;
+    std::vector<LightBounds> bounds;  // by light; phi = 0 for the infinite ones
 
     for (size_t i = 0; i < accel->Triangles().size(); ++i) {
         Triangle& tri = accel->MutableTriangle(static_cast<int>(i));
@@ -151,6 +170,16 @@ bool LightSet::Build(const Scene& scene, EmbreeScene* accel, const MaterialSet& 
         tri.light = static_cast<int>(lights_.size());
         lights_.push_back(l);
         power.push_back(p);
+        LightBounds b;
+        b.bounds.Extend(tri.p0);
+        b.bounds.Extend(tri.p1);
+        b.bounds.Extend(tri.p2);
+        b.w = tri.n;
+        b.phi = p;
+        b.cosThetaO = 1.0f;  // one normal
+        b.cosThetaE = 0.0f;  // emits over the hemisphere about it
+        b.twoSided = sides > 1.0f;
+        bounds.push_back(b);
     }
     for (const PunctualLight& pl : scene.lights) {
         Light l;
@@ -181,8 +210,27 @@ bool LightSet::Build(const Scene& scene, EmbreeScene* accel, const MaterialSet& 
             break;
         }
         if (!(p > 0.0f)) continue;
+        LightBounds b;  // phi stays 0 for directional lights (infinite)
+        if (l.type == Light::Type::Point) {
+            b.bounds.Extend(l.position);
+            b.phi = 4.0f * kPi * Luminance(radiometric);
+            b.cosThetaO = -1.0f;  // every direction
+            b.cosThetaE = 0.0f;
+        } else if (l.type == Light::Type::Spot) {
+            // As pbrt-v4: phi is the intensity over the sphere (comparable with a point
+            // light's), the normal cone the inner cone, the falloff out to the outer cone the
+            // emission angle.
+            b.bounds.Extend(l.position);
+            b.w = l.direction;
+            b.phi = 4.0f * kPi * Luminance(radiometric);
+            b.cosThetaO = l.cosInner;
+            b.cosThetaE = std::cos(std::acos(l.cosOuter) - std::acos(l.cosInner));
+        } else {
+            infinite_.push_back(static_cast<int>(lights_.size()));
+        }
         lights_.push_back(l);
         power.push_back(p);
+        bounds.push_back(b);
     }
     if (!options.envmap.empty()) {
         if (!environment_.Load(options.envmap, options.envmapScale, error)) return false;
@@ -193,12 +241,58 @@ bool LightSet::Build(const Scene& scene, EmbreeScene* accel, const MaterialSet& 
         Light l;
         l.type = Light::Type::Environment;
         environmentLight_ = static_cast<int>(lights_.size());
+        infinite_.push_back(environmentLight_);
         lights_.push_back(l);
         power.push_back(4.0f * kPi * kPi * sceneRadius_ * sceneRadius_ *
                         environment_.MeanLuminance());
+        bounds.push_back(LightBounds());
     }
     power_ = Distribution1D(power);
+    bvh_ = LightBvh();
+    pInfinite_ = infinitePmf_ = bvhScale_ = 0.0f;
+    if (useBvh_) {
+        bvh_.Build(bounds);
+        float nInfinite = static_cast<float>(infinite_.size());
+        pInfinite_ = nInfinite / (nInfinite + (bvh_.Empty() ? 0.0f : 1.0f));
+        if (!infinite_.empty()) infinitePmf_ = pInfinite_ / nInfinite;
+        bvhScale_ = 1.0f - pInfinite_;
+    }
     return true;
+}
+
+bool LightSet::IsInfinite(int light) const {
+    if (light < 0 || light >= Count()) return false;
+    Light::Type t = lights_[light].type;
+    return t == Light::Type::Directional || t == Light::Type::Environment;
+}
+
+int LightSet::ChooseLight(const glm::vec3& p, float u, float* pmf) const {
+    *pmf = 0.0f;
+    if (lights_.empty()) return -1;
+    if (!useBvh_) {
+        int index = power_.SampleDiscrete(u, pmf);
+        return *pmf > 0.0f ? index : -1;
+    }
+    if (u < pInfinite_) {
+        float n = static_cast<float>(infinite_.size());
+        int i = std::min(static_cast<int>(u / pInfinite_ * n), static_cast<int>(n) - 1);
+        *pmf = infinitePmf_;
+        return infinite_[i];
+    }
+    if (bvh_.Empty()) return -1;
+    float uBvh = std::min((u - pInfinite_) / bvhScale_, 0x1.fffffep-1f);
+    float pmfBvh;
+    int index = bvh_.Sample(p, uBvh, &pmfBvh);
+    if (index < 0) return -1;
+    *pmf = bvhScale_ * pmfBvh;
+    return *pmf > 0.0f ? index : -1;
+}
+
+float LightSet::LightPmf(const glm::vec3& p, int light) const {
+    if (light < 0 || light >= Count()) return 0.0f;
+    if (!useBvh_) return power_.DiscretePmf(light);
+    if (IsInfinite(light)) return infinitePmf_;
+    return bvhScale_ * bvh_.Pmf(p, light);
 }
 
 float LightSet::SpotFalloff(const Light& l, const glm::vec3& wFromLight) const {
@@ -210,10 +304,9 @@ float LightSet::SpotFalloff(const Light& l, const glm::vec3& wFromLight) const {
 }
 
 bool LightSet::Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample* ls) const {
-    if (lights_.empty()) return false;
     float pmf;
-    int index = power_.SampleDiscrete(uLight, &pmf);
-    if (!(pmf > 0.0f)) return false;
+    int index = ChooseLight(p, uLight, &pmf);
+    if (index < 0) return false;
     const Light& l = lights_[index];
     switch (l.type) {
     case Light::Type::Triangle: {
@@ -286,12 +379,13 @@ float LightSet::PdfTriangle(const glm::vec3& pRef, const SurfaceHit& hit,
     float dist2 = glm::dot(d, d);
     float cosL = std::abs(glm::dot(tri.n, d)) / std::sqrt(dist2);
     if (!(cosL > 0.0f)) return 0.0f;
-    return power_.DiscretePmf(tri.light) * dist2 / (cosL * tri.area);
+    return LightPmf(pRef, tri.light) * dist2 / (cosL * tri.area);
 }
 
 float LightSet::PdfEnvironment(const glm::vec3& wi) const {
     if (environmentLight_ < 0) return 0.0f;
-    return power_.DiscretePmf(environmentLight_) * environment_.Pdf(wi);
+    // The environment's selection probability does not depend on the reference point.
+    return LightPmf(glm::vec3(0.0f), environmentLight_) * environment_.Pdf(wi);
 }
 
 bool LightSet::SampleEmission(float uLight, glm::vec2 uPos, glm::vec2 uDir, Ray* ray,

@@ -1,8 +1,16 @@
 #pragma once
 // Light sources and their sampling: emissive triangles (area lights), KHR_lights_punctual
 // point/spot/directional lights, and one optional infinite light (a lat-long environment map
-// or a constant background). One light is chosen per sample with probability proportional to
-// its power; area lights are sampled uniformly by area and converted to solid angle.
+// or a constant background). Area lights are sampled uniformly by area and converted to solid
+// angle.
+//
+// Light selection (LightOptions::sampler, `--light-sampler`): one light is chosen per sample
+//   bvh    from the reference point: the infinite lights (directional, environment) together
+//          with probability count(infinite) / (count(infinite) + 1), uniformly among them; else
+//          a light of the light BVH over the others (light_bvh.h), by its importance at p
+//          (pbrt-v4's BVHLightSampler). The default.
+//   power  with probability proportional to power, wherever p is.
+// SampleEmission (light paths, no reference point) always chooses by power.
 //
 // Units. The renderer is radiometric: emission and the background are radiance, punctual
 // lights radiant intensity [W/sr] (point, spot) or irradiance [W/m^2] (directional). glTF gives
@@ -24,6 +32,7 @@
 
 #include "tessera/renderer/embree_scene.h"
 #include "tessera/renderer/geometry.h"
+#include "tessera/renderer/light_bvh.h"
 #include "tessera/renderer/material.h"
 #include "tessera/renderer/sampling.h"
 #include "tessera/renderer/scene.h"
@@ -36,7 +45,12 @@ struct LightOptions {
     std::string envmap;              // .exr / .hdr lat-long image; "" = none
     glm::vec3 background{0.0f};      // constant radiance when there is no envmap
     float envmapScale = 1.0f;
+    std::string sampler = "bvh";     // light selection: one of ListLightSamplers()
 };
+
+// Valid values of LightOptions::sampler ("bvh", "power").
+const std::vector<std::string>& ListLightSamplers();
+bool IsLightSamplerName(const std::string& name);
 
 struct LightSample {
     glm::vec3 L{0.0f};          // radiance (area, environment) or irradiance at p (delta)
@@ -80,6 +94,16 @@ class LightSet {
     bool Empty() const { return lights_.empty(); }
     bool HasEnvironment() const { return environment_.Active(); }
 
+    // Chooses a light for reference point p with u (the selection Sample() makes): its index
+    // and probability *pmf, or -1 if no light can reach p.
+    int ChooseLight(const glm::vec3& p, float u, float* pmf) const;
+    // Probability that ChooseLight(p, u) returns `light` for uniform u (equal in value to the
+    // pmf ChooseLight reports).
+    float LightPmf(const glm::vec3& p, int light) const;
+    // True for directional and environment lights.
+    bool IsInfinite(int light) const;
+    const LightBvh& Bvh() const { return bvh_; }
+
     // Chooses a light with uLight and samples it as seen from p.
     bool Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample* ls) const;
     // Solid-angle pdf with which Sample() from pRef produces `hit` on emissive triangle tri.
@@ -107,6 +131,12 @@ class LightSet {
     const MaterialSet* materials_ = nullptr;
     std::vector<Light> lights_;
     Distribution1D power_;
+    bool useBvh_ = true;
+    LightBvh bvh_;                     // over the finite lights (by index into lights_)
+    std::vector<int> infinite_;        // indices of the infinite lights
+    float pInfinite_ = 0.0f;           // bvh: probability of choosing an infinite light
+    float infinitePmf_ = 0.0f;         // bvh: pInfinite_ / infinite_.size()
+    float bvhScale_ = 0.0f;            // bvh: 1 - pInfinite_
     Environment environment_;
     int environmentLight_ = -1;
     glm::vec3 sceneCenter_{0.0f};

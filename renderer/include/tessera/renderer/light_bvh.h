@@ -1,0 +1,95 @@
+#pragma once
+// Spatial light selection: a bounding volume hierarchy over the lights that have a position
+// (emissive triangles, point and spot lights), traversed with one uniform sample to choose a
+// light with probability roughly proportional to its contribution at a reference point. This
+// is pbrt-v4's BVHLightSampler (after Conty Estevez and Kulla 2018, "Importance Sampling of
+// Many Lights with Adaptive Tree Splitting"), in its point-only form: the call sites have no
+// surface normal, so the cosine at the receiver is not bounded.
+//
+// Every node stores LightBounds: a box, the summed power phi, a cone of emitter normals
+// (axis w, half-angle theta_o) and the angle theta_e past a normal within which light leaves.
+// Importance at p (distance d from the box centre, theta_w the angle between w and the
+// direction from the centre to p, theta_b the half-angle the box's bounding sphere subtends):
+//     theta' = max(0, theta_w - theta_o - theta_b),
+//     I = phi cos(theta') / max(d^2, r^2)   if theta' < theta_e, else 0,
+// with r the radius of the box's bounding sphere (pbrt-v4 clamps d^2 with |diagonal| / 2,
+// which depends on the scene's units; r^2 does not). Traversal picks a child with probability
+// I_child / (I_0 + I_1), rescales u into the chosen interval and goes on; the pmf of a light
+// is the product along its path. Pmf() replays the same path from a per-light bit trail and
+// the same arithmetic, so it equals the pmf Sample() returns bit for bit.
+//
+// Build: top-down, one light per leaf; each split is the best of 12 buckets per axis by the
+// cost phi * M_omega(theta_o, theta_e) * A(box) of each side (M_omega the solid-angle measure
+// of the normal and emission cones) times the box's aspect factor max extent / extent(axis).
+// It is sequential and depends only on the input order, so the tree is the same on every run.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "tessera/renderer/scene.h"
+
+namespace tessera::renderer {
+
+struct LightBounds {
+    Bounds3f bounds;
+    glm::vec3 w{0.0f, 0.0f, 1.0f};  // axis of the cone of emitter normals (unit)
+    float phi = 0.0f;               // power; 0 = nothing (the identity of Union)
+    float cosThetaO = 1.0f;         // normals lie within acos(cosThetaO) of w; -1 = any
+    float cosThetaE = 0.0f;         // light leaves within acos(cosThetaE) of a normal
+    bool twoSided = false;          // emits on both sides of its normals
+
+    glm::vec3 Centroid() const { return 0.5f * (bounds.lo + bounds.hi); }
+    // Conservative estimate of the light arriving at p (see the top of this file); >= 0.
+    float Importance(const glm::vec3& p) const;
+};
+
+// Bounds of the union of two sets of lights.
+LightBounds Union(const LightBounds& a, const LightBounds& b);
+
+// Cost of a cluster for the split heuristic: phi * M_omega * surface area of the box.
+float LightBoundsCost(const LightBounds& b);
+
+class LightBvh {
+  public:
+    // Builds over `lights`; index i of the vector is light i in Sample() and Pmf(). Lights
+    // with phi <= 0 (or not finite) are left out: they are never chosen and their pmf is 0.
+    void Build(const std::vector<LightBounds>& lights);
+
+    bool Empty() const { return nodes_.empty(); }
+    int NodeCount() const { return static_cast<int>(nodes_.size()); }
+    int Depth() const { return depth_; }
+    // Bounds of everything in the tree (the root's).
+    const LightBounds& RootBounds() const { return nodes_.front().bounds; }
+
+    // Chooses a light for reference point p with u in [0, 1); its probability in *pmf.
+    // -1 if the tree is empty or no light can reach p.
+    int Sample(const glm::vec3& p, float u, float* pmf) const;
+    // Probability that Sample(p, u) returns `light` for uniform u (0 for lights not in the tree
+    // or out of range); equal to the pmf Sample() reports for it.
+    float Pmf(const glm::vec3& p, int light) const;
+
+  private:
+    struct Node {
+        LightBounds bounds;
+        int childOrLight = -1;  // leaf: the light; interior: the second child (first: next)
+        bool leaf = false;
+    };
+    struct BuildItem {
+        LightBounds bounds;
+        int light = -1;
+    };
+    int BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end, int depth,
+                       uint64_t trail);
+    // Probabilities of the two children of interior node `index` at p (the one computation
+    // Sample and Pmf share); false if neither child can reach p.
+    bool ChildProbabilities(int index, const glm::vec3& p, float* p0, float* p1) const;
+
+    std::vector<Node> nodes_;           // depth-first: a node's first child follows it
+    std::vector<uint64_t> trail_;       // by light: bit k = child taken at depth k
+    std::vector<uint8_t> inTree_;       // by light
+    int depth_ = 0;
+};
+
+}  // namespace tessera::renderer
