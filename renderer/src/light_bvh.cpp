@@ -257,10 +257,19 @@ int LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t
 }
 
 bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, float* p0, float* p1) const {
-    float i0 = nodes_[index + 1].bounds.Importance(p);
-    float i1 = nodes_[nodes_[index].childOrLight].bounds.Importance(p);
+    const LightBounds& b0 = nodes_[index + 1].bounds;
+    const LightBounds& b1 = nodes_[nodes_[index].childOrLight].bounds;
+    float i0 = b0.Importance(p), i1 = b1.Importance(p);
     float sum = i0 + i1;
-    if (!(sum > 0.0f)) return false;
+    if (!(sum > 0.0f)) {
+        // The node's looser bounds reached p but neither child's does: split by power, so
+        // that the pmf over all lights still sums to one (the light chosen then most likely
+        // gives nothing, as pbrt-v4's choice of no light would).
+        if (std::isnan(sum)) return false;  // p not finite
+        i0 = b0.phi;
+        i1 = b1.phi;
+        sum = i0 + i1;
+    }
     *p0 = i0 / sum;
     *p1 = i1 / sum;
     return true;
@@ -269,8 +278,8 @@ bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, float* p0, floa
 int LightBvh::Sample(const glm::vec3& p, float u, float* pmf) const {
     *pmf = 0.0f;
     if (nodes_.empty()) return -1;
+    if (!(nodes_[0].bounds.Importance(p) > 0.0f)) return -1;  // no light reaches p
     if (nodes_[0].leaf) {
-        if (!(nodes_[0].bounds.Importance(p) > 0.0f)) return -1;
         *pmf = 1.0f;
         return nodes_[0].childOrLight;
     }
@@ -297,7 +306,8 @@ int LightBvh::Sample(const glm::vec3& p, float u, float* pmf) const {
 
 float LightBvh::Pmf(const glm::vec3& p, int light) const {
     if (light < 0 || light >= static_cast<int>(inTree_.size()) || !inTree_[light]) return 0.0f;
-    if (nodes_[0].leaf) return nodes_[0].bounds.Importance(p) > 0.0f ? 1.0f : 0.0f;
+    if (!(nodes_[0].bounds.Importance(p) > 0.0f)) return 0.0f;
+    if (nodes_[0].leaf) return 1.0f;
     uint64_t trail = trail_[light];
     int index = 0;
     float prob = 1.0f;

@@ -9,6 +9,12 @@ tessera_add_gtest(renderer_test
 target_compile_definitions(renderer_test PRIVATE
   TESSERA_RENDERER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TESSERA_RENDERER_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/references")
+# Light selection: the light BVH, the bvh / power light samplers (and the CLI flag's error).
+tessera_add_gtest(light_sampler_test SOURCES light_sampler_test.cpp
+  LIBS tessera::renderer tessera::samplers)
+if(TARGET tessera)
+  add_dependencies(light_sampler_test tessera)
+endif()
 # `tessera render` through the command line (runs the command: build it first).
 if(TARGET tessera)
   tessera_add_gtest(render_cli_test SOURCES cli_test.cpp LIBS OpenImageIO::OpenImageIO)

@@ -15,8 +15,10 @@
 // with r the radius of the box's bounding sphere (pbrt-v4 clamps d^2 with |diagonal| / 2,
 // which depends on the scene's units; r^2 does not). Traversal picks a child with probability
 // I_child / (I_0 + I_1), rescales u into the chosen interval and goes on; the pmf of a light
-// is the product along its path. Pmf() replays the same path from a per-light bit trail and
-// the same arithmetic, so it equals the pmf Sample() returns bit for bit.
+// is the product along its path. Where a node reaches p but neither child does (the children's
+// bounds are tighter), the node splits by power instead, so that the pmfs sum to one wherever
+// the root reaches p. Pmf() replays the same path from a per-light bit trail and the same
+// arithmetic, so it equals the pmf Sample() returns bit for bit.
 //
 // Build: top-down, one light per leaf; each split is the best of 12 buckets per axis by the
 // cost phi * M_omega(theta_o, theta_e) * A(box) of each side (M_omega the solid-angle measure
@@ -83,7 +85,8 @@ class LightBvh {
     int BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end, int depth,
                        uint64_t trail);
     // Probabilities of the two children of interior node `index` at p (the one computation
-    // Sample and Pmf share); false if neither child can reach p.
+    // Sample and Pmf share): by importance, or by power where neither child reaches p though
+    // the node does. False only for a p that is not finite.
     bool ChildProbabilities(int index, const glm::vec3& p, float* p0, float* p1) const;
 
     std::vector<Node> nodes_;           // depth-first: a node's first child follows it
