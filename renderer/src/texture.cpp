@@ -129,8 +129,21 @@ glm::vec4 SampleTexture(const TextureImage& image, glm::vec2 uv) {
     float x0f = std::floor(x), y0f = std::floor(y);
     float fx = x - x0f, fy = y - y0f;
     int x0 = int(x0f), y0 = int(y0f);
-    glm::vec4 t00 = TexelAt(image, x0, y0), t10 = TexelAt(image, x0 + 1, y0);
-    glm::vec4 t01 = TexelAt(image, x0, y0 + 1), t11 = TexelAt(image, x0 + 1, y0 + 1);
+    glm::vec4 t00, t10, t01, t11;
+    if (x0 >= 0 && y0 >= 0 && x0 + 1 < image.width && y0 + 1 < image.height) {
+        // Inside the image: the same texels without the wrap arithmetic (integer division).
+        const glm::vec4* row0 = &image.texels[size_t(y0) * size_t(image.width) + size_t(x0)];
+        const glm::vec4* row1 = row0 + image.width;
+        t00 = row0[0];
+        t10 = row0[1];
+        t01 = row1[0];
+        t11 = row1[1];
+    } else {
+        t00 = TexelAt(image, x0, y0);
+        t10 = TexelAt(image, x0 + 1, y0);
+        t01 = TexelAt(image, x0, y0 + 1);
+        t11 = TexelAt(image, x0 + 1, y0 + 1);
+    }
     return (1.0f - fy) * ((1.0f - fx) * t00 + fx * t10) + fy * ((1.0f - fx) * t01 + fx * t11);
 }
 
