@@ -6,7 +6,10 @@
 // exactly samplesPerSite of them. The assignment is optimised by the pairwise median swap of
 // Li et al. 2010: for two neighbouring sites (Delaunay neighbours), the optimal exchange that
 // keeps both capacities is a partition of their pooled samples by the projection onto the
-// line between the sites (O(c) with nth_element) instead of Balzer-Heck's one-by-one swaps.
+// line between the sites, instead of Balzer-Heck's one-by-one swaps. It is found without
+// sorting the pool: only samples beyond the other block's extreme key can change owner, and
+// those are exchanged largest-of-i against smallest-of-j while that lowers the energy (vector
+// scans for the usual few, heaps for many), which gives the same partition.
 // Then every movable site moves to the centroid of its samples; restricted: a centroid inside
 // the disallowed region D is replaced by the point where the segment site->centroid last
 // enters D (the boundary point closest to the centroid), computed exactly.
