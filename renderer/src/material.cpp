@@ -80,6 +80,8 @@ MaterialSet::MaterialSet(const Scene& scene) : scene_(&scene), materials_(scene.
 void MaterialSet::SetFootprintCamera(const RenderCamera* camera, int samplesPerPixel) {
     camera_ = camera;
     samplesPerPixel_ = std::max(1, samplesPerPixel);
+    filtered_.assign(camera ? prepared_.size() : 0, 0);
+    for (size_t i = 0; i < filtered_.size(); ++i) filtered_[i] = prepared_[i].surfaceSets != 0;
 }
 
 MaterialSet::Slot MaterialSet::MakeSlot(const TextureRef& ref) const {
@@ -141,15 +143,11 @@ glm::vec4 MaterialSet::Texture(const Slot& slot, const TexCoords& tc) const {
     return mipmap.Filter(uv, f);
 }
 
-void MaterialSet::Shade(const SurfaceHit& hit, const Triangle& tri, ShadingPoint* sp) const {
-    const Prepared& prep = GetPrepared(tri.material);
-    if (camera_ && prep.surfaceSets) {
-        SurfaceDifferentials dp;
-        camera_->ApproximateDpDxy(hit.p, tri.n, samplesPerPixel_, &dp.dpdx, &dp.dpdy);
-        Shade(hit, tri, &dp, sp);
-    } else {
-        Shade(hit, tri, nullptr, sp);
-    }
+void MaterialSet::ShadeFiltered(const SurfaceHit& hit, const Triangle& tri,
+                                ShadingPoint* sp) const {
+    SurfaceDifferentials dp;
+    camera_->ApproximateDpDxy(hit.p, tri.n, samplesPerPixel_, &dp.dpdx, &dp.dpdy);
+    Shade(hit, tri, &dp, sp);
 }
 
 void MaterialSet::Shade(const SurfaceHit& hit, const Triangle& tri,

@@ -61,8 +61,16 @@ class MaterialSet {
     void SetFootprintCamera(const RenderCamera* camera, int samplesPerPixel);
 
     // Shading frame and BSDF at a hit; textures filtered with the footprint camera's
-    // differentials at the hit (computed only for textured materials).
-    void Shade(const SurfaceHit& hit, const Triangle& tri, ShadingPoint* sp) const;
+    // differentials at the hit (computed only for textured materials: inline, so that an
+    // untextured hit pays one test).
+    void Shade(const SurfaceHit& hit, const Triangle& tri, ShadingPoint* sp) const {
+        const size_t i = size_t(tri.material + 1);  // as GetPrepared: -1 -> 0 (default)
+        if (i < filtered_.size() && filtered_[i]) {
+            ShadeFiltered(hit, tri, sp);
+        } else {
+            Shade(hit, tri, nullptr, sp);
+        }
+    }
     // Same with explicit differentials (nullptr: bilinear lookups on level 0).
     void Shade(const SurfaceHit& hit, const Triangle& tri, const SurfaceDifferentials* dp,
                ShadingPoint* sp) const;
@@ -101,6 +109,7 @@ class MaterialSet {
         TextureFootprint footprint[2];
         bool filtered = false;
     };
+    void ShadeFiltered(const SurfaceHit& hit, const Triangle& tri, ShadingPoint* sp) const;
     Slot MakeSlot(const TextureRef& ref) const;
     glm::vec2 TexCoord(const Triangle& tri, const glm::vec3& b, int set) const;
     // The UV sets `sets` (bit 0: TEXCOORD_0, bit 1: TEXCOORD_1) at barycentrics b, with
@@ -134,6 +143,7 @@ class MaterialSet {
     std::vector<MipMap> mipmaps_;  // per Scene texture
     const RenderCamera* camera_ = nullptr;
     int samplesPerPixel_ = 1;
+    std::vector<unsigned char> filtered_;  // per material + 1: footprint needed (camera set)
 };
 
 }  // namespace tessera::renderer
