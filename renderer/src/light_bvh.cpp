@@ -80,29 +80,52 @@ int CeilLog2(size_t n) {
 // ---------------------------------------------------------------------------------------------
 // LightBounds
 
-float LightBounds::Importance(const glm::vec3& p) const {
+float LightBounds::Importance(const glm::vec3& p, const glm::vec3& n) const {
+    return LightImportance(*this)(p, n);
+}
+
+LightImportance::LightImportance(const LightBounds& b)
+    : centre(b.Centroid()),
+      w(b.w),
+      phi(b.phi > 0.0f ? b.phi : 0.0f),
+      cosThetaO(b.cosThetaO),
+      sinThetaO(SafeSqrt(1.0f - b.cosThetaO * b.cosThetaO)),
+      cosThetaE(b.cosThetaE),
+      twoSided(b.twoSided) {
+    glm::vec3 diagonal = b.bounds.hi - b.bounds.lo;
+    radius2 = 0.25f * glm::dot(diagonal, diagonal);
+    radius = std::sqrt(radius2);
+}
+
+float LightImportance::operator()(const glm::vec3& p, const glm::vec3& n) const {
     if (!(phi > 0.0f)) return 0.0f;
-    glm::vec3 pc = Centroid();
-    glm::vec3 d = p - pc;
+    glm::vec3 d = p - centre;
     float d2 = glm::dot(d, d);
-    glm::vec3 diagonal = bounds.hi - bounds.lo;
-    float r2 = 0.25f * glm::dot(diagonal, diagonal);  // bounding sphere of the box
-    float cosThetaP = 1.0f;                           // p inside the sphere: any direction
-    if (d2 > r2) {
-        float cosW = glm::dot(w, d) / std::sqrt(d2);
-        if (twoSided) cosW = std::abs(cosW);
-        cosW = std::clamp(cosW, -1.0f, 1.0f);
-        float sinW = SafeSqrt(1.0f - cosW * cosW);
-        float sin2B = r2 / d2;
-        float sinB = std::sqrt(sin2B), cosB = SafeSqrt(1.0f - sin2B);
-        float sinO = SafeSqrt(1.0f - cosThetaO * cosThetaO);
-        // theta' = max(0, theta_w - theta_o - theta_b)
-        float cosX = CosSubClamped(sinW, cosW, sinO, cosThetaO);
-        float sinX = SinSubClamped(sinW, cosW, sinO, cosThetaO);
-        cosThetaP = CosSubClamped(sinX, cosX, sinB, cosB);
+    // cos(theta') and the receiver's cos(max(0, theta_i - theta_b)): 1 when p is inside the
+    // bounding sphere (any direction); cos(theta') also when the normals point everywhere.
+    float cosThetaP = 1.0f, cosThetaI = 1.0f;
+    bool hasNormal = n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
+    if (d2 > radius2 && (cosThetaO > -1.0f || hasNormal)) {
+        float invD = 1.0f / std::sqrt(d2);
+        float sinB = std::min(radius * invD, 1.0f), cosB = SafeSqrt(1.0f - sinB * sinB);
+        if (cosThetaO > -1.0f) {
+            float cosW = glm::dot(w, d) * invD;
+            if (twoSided) cosW = std::abs(cosW);
+            cosW = std::clamp(cosW, -1.0f, 1.0f);
+            float sinW = SafeSqrt(1.0f - cosW * cosW);
+            // theta' = max(0, theta_w - theta_o - theta_b)
+            float cosX = CosSubClamped(sinW, cosW, sinThetaO, cosThetaO);
+            float sinX = SinSubClamped(sinW, cosW, sinThetaO, cosThetaO);
+            cosThetaP = CosSubClamped(sinX, cosX, sinB, cosB);
+        }
+        if (hasNormal) {
+            float cosI = std::clamp(-glm::dot(n, d) * invD, -1.0f, 1.0f);
+            float sinI = SafeSqrt(1.0f - cosI * cosI);
+            cosThetaI = CosSubClamped(sinI, cosI, sinB, cosB);
+        }
     }
-    if (cosThetaP < cosThetaE || !(cosThetaP > 0.0f)) return 0.0f;
-    float importance = phi * cosThetaP / std::max(d2, r2);
+    if (cosThetaP < cosThetaE || !(cosThetaP > 0.0f) || !(cosThetaI > 0.0f)) return 0.0f;
+    float importance = phi * cosThetaP * cosThetaI / std::max(d2, radius2);
     return std::min(importance, kMaxImportance);  // NaN (p not finite) stays NaN
 }
 
@@ -154,7 +177,7 @@ void LightBvh::Build(const std::vector<LightBounds>& lights) {
     BuildRecursive(items, 0, items.size(), 0, 0);
 }
 
-int LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end,
+LightBounds LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end,
                              int depth, uint64_t trail) {
     const int index = static_cast<int>(nodes_.size());
     nodes_.emplace_back();
@@ -163,12 +186,12 @@ int LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t
     if (n == 1) {
         const BuildItem& item = items[begin];
         Node& leaf = nodes_[index];
-        leaf.bounds = item.bounds;
+        leaf.importance = LightImportance(item.bounds);
         leaf.childOrLight = item.light;
         leaf.leaf = true;
         trail_[item.light] = trail;
         inTree_[item.light] = 1;
-        return index;
+        return item.bounds;
     }
 
     Bounds3f box, centroids;
@@ -246,28 +269,30 @@ int LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t
     }
     if (mid == begin || mid == end) mid = begin + n / 2;  // cannot happen; stay safe
 
-    int first = BuildRecursive(items, begin, mid, depth + 1, trail);
-    int second = BuildRecursive(items, mid, end, depth + 1, trail | (uint64_t(1) << depth));
-    (void)first;
+    LightBounds first = BuildRecursive(items, begin, mid, depth + 1, trail);
+    int second = static_cast<int>(nodes_.size());
+    LightBounds last = BuildRecursive(items, mid, end, depth + 1, trail | (uint64_t(1) << depth));
+    LightBounds bounds = Union(first, last);
     Node& node = nodes_[index];
-    node.bounds = Union(nodes_[index + 1].bounds, nodes_[second].bounds);
+    node.importance = LightImportance(bounds);
     node.childOrLight = second;
     node.leaf = false;
-    return index;
+    return bounds;
 }
 
-bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, float* p0, float* p1) const {
-    const LightBounds& b0 = nodes_[index + 1].bounds;
-    const LightBounds& b1 = nodes_[nodes_[index].childOrLight].bounds;
-    float i0 = b0.Importance(p), i1 = b1.Importance(p);
+bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, const glm::vec3& n, float* p0,
+                                  float* p1) const {
+    const LightImportance& c0 = nodes_[index + 1].importance;
+    const LightImportance& c1 = nodes_[nodes_[index].childOrLight].importance;
+    float i0 = c0(p, n), i1 = c1(p, n);
     float sum = i0 + i1;
     if (!(sum > 0.0f)) {
-        // The node's looser bounds reached p but neither child's does: split by power, so
-        // that the pmf over all lights still sums to one (the light chosen then most likely
-        // gives nothing, as pbrt-v4's choice of no light would).
-        if (std::isnan(sum)) return false;  // p not finite
-        i0 = b0.phi;
-        i1 = b1.phi;
+        // Nothing below reaches p. Below the root, the node's looser bounds did: split by
+        // power, so that the pmfs over all lights still sum to one (the light chosen then most
+        // likely gives nothing, as pbrt-v4's choice of no light would).
+        if (index == 0 || std::isnan(sum)) return false;  // no light reaches p; p not finite
+        i0 = c0.phi;
+        i1 = c1.phi;
         sum = i0 + i1;
     }
     *p0 = i0 / sum;
@@ -275,11 +300,11 @@ bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, float* p0, floa
     return true;
 }
 
-int LightBvh::Sample(const glm::vec3& p, float u, float* pmf) const {
+int LightBvh::Sample(const glm::vec3& p, const glm::vec3& n, float u, float* pmf) const {
     *pmf = 0.0f;
     if (nodes_.empty()) return -1;
-    if (!(nodes_[0].bounds.Importance(p) > 0.0f)) return -1;  // no light reaches p
     if (nodes_[0].leaf) {
+        if (!(nodes_[0].importance(p, n) > 0.0f)) return -1;  // cannot reach p
         *pmf = 1.0f;
         return nodes_[0].childOrLight;
     }
@@ -288,7 +313,7 @@ int LightBvh::Sample(const glm::vec3& p, float u, float* pmf) const {
     float prob = 1.0f;
     while (!nodes_[index].leaf) {
         float p0, p1;
-        if (!ChildProbabilities(index, p, &p0, &p1)) return -1;
+        if (!ChildProbabilities(index, p, n, &p0, &p1)) return -1;
         if (u < p0) {
             u = std::min(u / p0, kOneMinusEpsilon);
             prob *= p0;
@@ -304,16 +329,15 @@ int LightBvh::Sample(const glm::vec3& p, float u, float* pmf) const {
     return nodes_[index].childOrLight;
 }
 
-float LightBvh::Pmf(const glm::vec3& p, int light) const {
+float LightBvh::Pmf(const glm::vec3& p, const glm::vec3& n, int light) const {
     if (light < 0 || light >= static_cast<int>(inTree_.size()) || !inTree_[light]) return 0.0f;
-    if (!(nodes_[0].bounds.Importance(p) > 0.0f)) return 0.0f;
-    if (nodes_[0].leaf) return 1.0f;
+    if (nodes_[0].leaf) return nodes_[0].importance(p, n) > 0.0f ? 1.0f : 0.0f;
     uint64_t trail = trail_[light];
     int index = 0;
     float prob = 1.0f;
     while (!nodes_[index].leaf) {
         float p0, p1;
-        if (!ChildProbabilities(index, p, &p0, &p1)) return 0.0f;
+        if (!ChildProbabilities(index, p, n, &p0, &p1)) return 0.0f;
         if (trail & 1u) {
             prob *= p1;
             index = nodes_[index].childOrLight;

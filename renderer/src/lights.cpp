@@ -266,7 +266,8 @@ bool LightSet::IsInfinite(int light) const {
     return t == Light::Type::Directional || t == Light::Type::Environment;
 }
 
-int LightSet::ChooseLight(const glm::vec3& p, float u, float* pmf) const {
+int LightSet::ChooseLight(const glm::vec3& p, const glm::vec3& nRef, float u,
+                          float* pmf) const {
     *pmf = 0.0f;
     if (lights_.empty()) return -1;
     if (!useBvh_) {
@@ -282,17 +283,17 @@ int LightSet::ChooseLight(const glm::vec3& p, float u, float* pmf) const {
     if (bvh_.Empty()) return -1;
     float uBvh = std::min((u - pInfinite_) / bvhScale_, 0x1.fffffep-1f);
     float pmfBvh;
-    int index = bvh_.Sample(p, uBvh, &pmfBvh);
+    int index = bvh_.Sample(p, nRef, uBvh, &pmfBvh);
     if (index < 0) return -1;
     *pmf = bvhScale_ * pmfBvh;
     return *pmf > 0.0f ? index : -1;
 }
 
-float LightSet::LightPmf(const glm::vec3& p, int light) const {
+float LightSet::LightPmf(const glm::vec3& p, const glm::vec3& nRef, int light) const {
     if (light < 0 || light >= Count()) return 0.0f;
     if (!useBvh_) return power_.DiscretePmf(light);
     if (IsInfinite(light)) return infinitePmf_;
-    return bvhScale_ * bvh_.Pmf(p, light);
+    return bvhScale_ * bvh_.Pmf(p, nRef, light);
 }
 
 float LightSet::SpotFalloff(const Light& l, const glm::vec3& wFromLight) const {
@@ -303,9 +304,10 @@ float LightSet::SpotFalloff(const Light& l, const glm::vec3& wFromLight) const {
     return t * t;
 }
 
-bool LightSet::Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample* ls) const {
+bool LightSet::Sample(const glm::vec3& p, const glm::vec3& nRef, float uLight, glm::vec2 u,
+                      LightSample* ls) const {
     float pmf;
-    int index = ChooseLight(p, uLight, &pmf);
+    int index = ChooseLight(p, nRef, uLight, &pmf);
     if (index < 0) return false;
     const Light& l = lights_[index];
     switch (l.type) {
@@ -372,14 +374,14 @@ bool LightSet::Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample
     return false;
 }
 
-float LightSet::PdfTriangle(const glm::vec3& pRef, const SurfaceHit& hit,
+float LightSet::PdfTriangle(const glm::vec3& pRef, const glm::vec3& nRef, const SurfaceHit& hit,
                             const Triangle& tri) const {
     if (tri.light < 0) return 0.0f;
     glm::vec3 d = hit.p - pRef;
     float dist2 = glm::dot(d, d);
     float cosL = std::abs(glm::dot(tri.n, d)) / std::sqrt(dist2);
     if (!(cosL > 0.0f)) return 0.0f;
-    return LightPmf(pRef, tri.light) * dist2 / (cosL * tri.area);
+    return LightPmf(pRef, nRef, tri.light) * dist2 / (cosL * tri.area);
 }
 
 float LightSet::PdfEnvironment(const glm::vec3& wi) const {

@@ -3,8 +3,10 @@
 // (emissive triangles, point and spot lights), traversed with one uniform sample to choose a
 // light with probability roughly proportional to its contribution at a reference point. This
 // is pbrt-v4's BVHLightSampler (after Conty Estevez and Kulla 2018, "Importance Sampling of
-// Many Lights with Adaptive Tree Splitting"), in its point-only form: the call sites have no
-// surface normal, so the cosine at the receiver is not bounded.
+// Many Lights with Adaptive Tree Splitting"). The integrators give only the point (the
+// point-only form, receiver normal n = 0); with a normal n, lights entirely below the plane
+// through p normal to n get importance 0 and the rest are weighted by the bound on the
+// receiver's cosine, cos(max(0, theta_i - theta_b)).
 //
 // Every node stores LightBounds: a box, the summed power phi, a cone of emitter normals
 // (axis w, half-angle theta_o) and the angle theta_e past a normal within which light leaves.
@@ -15,9 +17,9 @@
 // with r the radius of the box's bounding sphere (pbrt-v4 clamps d^2 with |diagonal| / 2,
 // which depends on the scene's units; r^2 does not). Traversal picks a child with probability
 // I_child / (I_0 + I_1), rescales u into the chosen interval and goes on; the pmf of a light
-// is the product along its path. Where a node reaches p but neither child does (the children's
-// bounds are tighter), the node splits by power instead, so that the pmfs sum to one wherever
-// the root reaches p. Pmf() replays the same path from a per-light bit trail and the same
+// is the product along its path. Where neither child of an inner node reaches p (their bounds
+// are tighter than the node's, which did), the node splits by power instead, so that the pmfs
+// sum to one wherever a child of the root reaches p. Pmf() replays the same path from a per-light bit trail and the same
 // arithmetic, so it equals the pmf Sample() returns bit for bit.
 //
 // Build: top-down, one light per leaf; each split is the best of 12 buckets per axis by the
@@ -44,7 +46,23 @@ struct LightBounds {
 
     glm::vec3 Centroid() const { return 0.5f * (bounds.lo + bounds.hi); }
     // Conservative estimate of the light arriving at p (see the top of this file); >= 0.
-    float Importance(const glm::vec3& p) const;
+    // n: unit normal of the receiving side at p, or 0 for none.
+    float Importance(const glm::vec3& p, const glm::vec3& n = glm::vec3(0.0f)) const;
+};
+
+// What LightBounds::Importance needs, precomputed (the form the BVH's nodes store).
+struct LightImportance {
+    explicit LightImportance(const LightBounds& b);
+    LightImportance() = default;
+    float operator()(const glm::vec3& p, const glm::vec3& n) const;
+
+    glm::vec3 centre{0.0f};
+    float radius2 = 0.0f;  // squared radius of the box's bounding sphere
+    glm::vec3 w{0.0f, 0.0f, 1.0f};
+    float phi = 0.0f;
+    float radius = 0.0f;
+    float cosThetaO = 1.0f, sinThetaO = 0.0f, cosThetaE = 0.0f;
+    bool twoSided = false;
 };
 
 // Bounds of the union of two sets of lights.
@@ -62,19 +80,21 @@ class LightBvh {
     bool Empty() const { return nodes_.empty(); }
     int NodeCount() const { return static_cast<int>(nodes_.size()); }
     int Depth() const { return depth_; }
-    // Bounds of everything in the tree (the root's).
-    const LightBounds& RootBounds() const { return nodes_.front().bounds; }
 
-    // Chooses a light for reference point p with u in [0, 1); its probability in *pmf.
-    // -1 if the tree is empty or no light can reach p.
-    int Sample(const glm::vec3& p, float u, float* pmf) const;
-    // Probability that Sample(p, u) returns `light` for uniform u (0 for lights not in the tree
-    // or out of range); equal to the pmf Sample() reports for it.
-    float Pmf(const glm::vec3& p, int light) const;
+    // Chooses a light for reference point p (receiver normal n, or 0 for none) with u in
+    // [0, 1); its probability in *pmf. -1 if the tree is empty or no light can reach p.
+    int Sample(const glm::vec3& p, const glm::vec3& n, float u, float* pmf) const;
+    int Sample(const glm::vec3& p, float u, float* pmf) const {
+        return Sample(p, glm::vec3(0.0f), u, pmf);
+    }
+    // Probability that Sample(p, n, u) returns `light` for uniform u (0 for lights not in the
+    // tree or out of range); equal to the pmf Sample() reports for it.
+    float Pmf(const glm::vec3& p, const glm::vec3& n, int light) const;
+    float Pmf(const glm::vec3& p, int light) const { return Pmf(p, glm::vec3(0.0f), light); }
 
   private:
     struct Node {
-        LightBounds bounds;
+        LightImportance importance;
         int childOrLight = -1;  // leaf: the light; interior: the second child (first: next)
         bool leaf = false;
     };
@@ -82,12 +102,14 @@ class LightBvh {
         LightBounds bounds;
         int light = -1;
     };
-    int BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end, int depth,
-                       uint64_t trail);
+    // Returns the node's bounds; `bounds` collects every node's (build time only).
+    LightBounds BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end,
+                               int depth, uint64_t trail);
     // Probabilities of the two children of interior node `index` at p (the one computation
-    // Sample and Pmf share): by importance, or by power where neither child reaches p though
-    // the node does. False only for a p that is not finite.
-    bool ChildProbabilities(int index, const glm::vec3& p, float* p0, float* p1) const;
+    // Sample and Pmf share): by importance; where neither child reaches p, by power below the
+    // root (the node's looser bounds reached p) and false at the root (no light reaches p).
+    bool ChildProbabilities(int index, const glm::vec3& p, const glm::vec3& n, float* p0,
+                            float* p1) const;
 
     std::vector<Node> nodes_;           // depth-first: a node's first child follows it
     std::vector<uint64_t> trail_;       // by light: bit k = child taken at depth k

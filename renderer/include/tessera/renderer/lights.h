@@ -94,20 +94,38 @@ class LightSet {
     bool Empty() const { return lights_.empty(); }
     bool HasEnvironment() const { return environment_.Active(); }
 
+    // The reference point's normal nRef (optional in each call below: 0 = none) is the unit
+    // geometric normal on the side that receives light; with `bvh` it lets the selection skip
+    // lights entirely below that side. Sample and PdfTriangle must get the same one.
+
     // Chooses a light for reference point p with u (the selection Sample() makes): its index
     // and probability *pmf, or -1 if no light can reach p.
-    int ChooseLight(const glm::vec3& p, float u, float* pmf) const;
+    int ChooseLight(const glm::vec3& p, float u, float* pmf) const {
+        return ChooseLight(p, glm::vec3(0.0f), u, pmf);
+    }
+    int ChooseLight(const glm::vec3& p, const glm::vec3& nRef, float u, float* pmf) const;
     // Probability that ChooseLight(p, u) returns `light` for uniform u (equal in value to the
     // pmf ChooseLight reports).
-    float LightPmf(const glm::vec3& p, int light) const;
+    float LightPmf(const glm::vec3& p, int light) const {
+        return LightPmf(p, glm::vec3(0.0f), light);
+    }
+    float LightPmf(const glm::vec3& p, const glm::vec3& nRef, int light) const;
     // True for directional and environment lights.
     bool IsInfinite(int light) const;
     const LightBvh& Bvh() const { return bvh_; }
 
     // Chooses a light with uLight and samples it as seen from p.
-    bool Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample* ls) const;
+    bool Sample(const glm::vec3& p, float uLight, glm::vec2 u, LightSample* ls) const {
+        return Sample(p, glm::vec3(0.0f), uLight, u, ls);
+    }
+    bool Sample(const glm::vec3& p, const glm::vec3& nRef, float uLight, glm::vec2 u,
+                LightSample* ls) const;
     // Solid-angle pdf with which Sample() from pRef produces `hit` on emissive triangle tri.
-    float PdfTriangle(const glm::vec3& pRef, const SurfaceHit& hit, const Triangle& tri) const;
+    float PdfTriangle(const glm::vec3& pRef, const SurfaceHit& hit, const Triangle& tri) const {
+        return PdfTriangle(pRef, glm::vec3(0.0f), hit, tri);
+    }
+    float PdfTriangle(const glm::vec3& pRef, const glm::vec3& nRef, const SurfaceHit& hit,
+                      const Triangle& tri) const;
     float PdfEnvironment(const glm::vec3& wi) const;
     glm::vec3 EnvironmentLe(const glm::vec3& dir) const { return environment_.Le(dir); }
 
