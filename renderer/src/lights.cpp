@@ -25,6 +25,26 @@ glm::vec3 LatLongToDirection(glm::vec2 uv, float* sinTheta) {
     return {st * std::sin(phi), std::cos(theta), -st * std::cos(phi)};
 }
 
+// Luminance of a triangle's emission for light selection. With an emissive texture the
+// material's mean would give the dark triangles of a mesh the power of its bright ones: the
+// texture is averaged over 16 stratified points of the triangle instead, with a floor of 1/16
+// of the material's mean so that every emissive triangle stays selectable (detail between the
+// points is then sampled less, never lost).
+float TriangleEmission(const Scene& scene, const MaterialSet& materials, const Triangle& tri) {
+    float mean = Luminance(materials.AverageEmission(tri.material));
+    bool textured = tri.material >= 0 && tri.material < static_cast<int>(scene.materials.size()) &&
+                    scene.materials[tri.material].emissiveTexture.Valid();
+    if (!textured || !(mean > 0.0f)) return mean;
+    constexpr int kGrid = 4;
+    float sum = 0.0f;
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            glm::vec2 u((i + 0.5f) / kGrid, (j + 0.5f) / kGrid);
+            sum += Luminance(materials.EmittedAt(tri, SampleUniformTriangle(u), true));
+        }
+    return std::max(sum / (kGrid * kGrid), mean / 16.0f);
+}
+
 }  // namespace
 
 const std::vector<std::string>& ListLightSamplers() {
@@ -162,7 +182,7 @@ bool LightSet::Build(const Scene& scene, EmbreeScene* accel, const MaterialSet& 
         tri.light = -1;
         if (!materials.IsEmissive(tri.material) || !(tri.area > 0.0f)) continue;
         float sides = materials.IsDoubleSided(tri.material) ? 2.0f : 1.0f;
-        float p = Luminance(materials.AverageEmission(tri.material)) * tri.area * kPi * sides;
+        float p = TriangleEmission(scene, materials, tri) * tri.area * kPi * sides;
         if (!(p > 0.0f)) continue;
         Light l;
         l.type = Light::Type::Triangle;

@@ -444,6 +444,38 @@ TEST(LightSet, BvhPrefersTheNearLightThatMatters) {
     EXPECT_GT(bvh->lights.LightPmf(p, 0) + bvh->lights.LightPmf(p, 1), 0.5f);
 }
 
+// An emissive texture bright on one triangle of a quad and dark on the other: the bright
+// triangle gets the larger share of the selection (the material's mean would split evenly),
+// and the dark one keeps a non-zero share.
+TEST(LightSet, TexturedEmissionIsWeightedPerTriangle) {
+    Scene s;
+    TextureImage image;
+    image.width = 2;
+    image.height = 1;
+    image.texels = {glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)};  // u < 0.5 white
+    image.wrapS = image.wrapT = TextureImage::Wrap::ClampToEdge;
+    s.textures.push_back(image);
+    Material m = Matte(glm::vec3(0.0f));
+    m.emissiveFactor = glm::vec3(1.0f);
+    m.emissiveTexture.texture = 0;
+    int lamp = AddMaterial(&s, m);
+    AddQuad(&s, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, lamp);
+    s.meshes.back().texCoords0 = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (const char* sampler : {"power", "bvh"}) {
+        LightOptions options;
+        options.sampler = sampler;
+        std::unique_ptr<BuiltLights> b = Build(s, options);
+        ASSERT_EQ(b->lights.Count(), 2);
+        // Triangle 0 (0,0)-(1,0)-(1,1) lies mostly on the dark right half, 1 on the left.
+        int dark = b->accel.GetTriangle(0).light, bright = b->accel.GetTriangle(1).light;
+        glm::vec3 p(0.5f, 0.5f, 3.0f);  // equally far from both
+        float pDark = b->lights.LightPmf(p, dark), pBright = b->lights.LightPmf(p, bright);
+        EXPECT_GT(pBright, 2.0f * pDark) << sampler;
+        EXPECT_GT(pDark, 0.0f) << sampler;
+        EXPECT_NEAR(pDark + pBright, 1.0f, 1e-6f) << sampler;
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Rendering
 

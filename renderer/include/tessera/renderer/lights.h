@@ -10,6 +10,8 @@
 //          a light of the light BVH over the others (light_bvh.h), by its importance at p
 //          (pbrt-v4's BVHLightSampler). The default.
 //   power  with probability proportional to power, wherever p is.
+// A triangle's power is its emitted radiance times area times pi (times 2 if two-sided), the
+// radiance of an emissive texture averaged over 16 points of the triangle (see lights.cpp).
 // SampleEmission (light paths, no reference point) always chooses by power.
 //
 // Units. The renderer is radiometric: emission and the background are radiance, punctual
