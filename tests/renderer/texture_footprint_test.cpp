@@ -126,6 +126,61 @@ TEST(TextureFootprint, UvDerivativesOnATriangle) {
     EXPECT_EQ(f.duvdy, glm::vec2(0.0f));
 }
 
+// A unit quad (z = 0, uv = (x, 1 - y)) with a 64 x 64 one-texel checkerboard of 0 and 1 as
+// base colour, shaded on its second triangle (vertices 0, 2, 3) at the point of TEXCOORD_0 uv.
+glm::vec3 CheckerAlbedo(const TextureTransform& transform, glm::vec2 uv,
+                        const SurfaceDifferentials* dp) {
+    Scene s;
+    TextureImage checks;
+    checks.width = checks.height = 64;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) checks.texels.push_back(glm::vec4(float((x + y) % 2)));
+    s.textures.push_back(checks);
+    Material m = Matte(glm::vec3(1.0f));
+    m.baseColorTexture.texture = 0;
+    m.baseColorTexture.transform = transform;
+    AddQuad(&s, {0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, AddMaterial(&s, m));
+    s.meshes[0].texCoords0 = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    MaterialSet materials(s);
+    Triangle tri;
+    tri.p0 = s.meshes[0].positions[0];
+    tri.p1 = s.meshes[0].positions[2];
+    tri.p2 = s.meshes[0].positions[3];
+    tri.n = glm::vec3(0, 0, 1);
+    tri.index = 1;
+    tri.material = 0;
+    SurfaceHit hit;
+    hit.b = glm::vec3(uv.y, uv.x, 1.0f - uv.x - uv.y);  // uv = b1 (1, 0) + b0 (0, 1)
+    hit.ng = tri.n;
+    hit.p = hit.b.x * tri.p0 + hit.b.y * tri.p1 + hit.b.z * tri.p2;
+    ShadingPoint sp;
+    materials.Shade(hit, tri, dp, &sp);
+    return sp.albedo;
+}
+
+TEST(TextureFootprint, MaterialLookupsUseTheFootprintThroughTheTransform) {
+    // dp/du = (1, 0, 0) on this quad: a step of 4/64 in x is 4 texels, LOD 2, where the
+    // one-texel checks have averaged to exactly 0.5; without differentials the lookup is the
+    // bilinear one on level 0 (at a texel centre: the texel).
+    const glm::vec2 centre(2.5f / 64.0f, 3.5f / 64.0f);  // texel (2, 3): 1
+    SurfaceDifferentials wide{glm::vec3(4.0f / 64.0f, 0.0f, 0.0f), glm::vec3(0.0f)};
+    EXPECT_EQ(CheckerAlbedo(TextureTransform{}, centre, nullptr).g, 1.0f);
+    EXPECT_EQ(CheckerAlbedo(TextureTransform{}, centre, &wide).g, 0.5f);
+    // KHR_texture_transform scale 1/4 shrinks the footprint with the coordinates: 1 texel,
+    // LOD 0, the texel at uv' = uv / 4 again.
+    TextureTransform quarter;
+    quarter.scale = glm::vec2(0.25f);
+    EXPECT_EQ(CheckerAlbedo(quarter, 4.0f * centre, &wide).g, 1.0f);
+    // ... and scale 4 widens it to 16 texels.
+    TextureTransform four;
+    four.scale = glm::vec2(4.0f);
+    SurfaceDifferentials narrow{glm::vec3(0.25f / 64.0f, 0.0f, 0.0f), glm::vec3(0.0f)};
+    EXPECT_EQ(CheckerAlbedo(TextureTransform{}, centre, &narrow).g, 1.0f);
+    EXPECT_EQ(CheckerAlbedo(four, centre / 4.0f, &narrow).g, 1.0f);  // 1 texel: LOD 0
+    SurfaceDifferentials mid{glm::vec3(1.0f / 64.0f, 0.0f, 0.0f), glm::vec3(0.0f)};
+    EXPECT_EQ(CheckerAlbedo(four, centre / 4.0f, &mid).g, 0.5f);     // 4 texels: LOD 2
+}
+
 // ---------------------------------------------------------------------------------------------
 // A 200 x 200 floor (y = 0) under a camera 0.5 above it looking along -Z at the horizon,
 // textured with 8-texel checks of 0.1 and 0.9 (a 64 x 64 image) repeating every 4 units.
