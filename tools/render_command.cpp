@@ -5,7 +5,7 @@
 //       [--camera 0] [--crop x0,y0,x1,y1] [--filter gaussian] [--aovs] [--exposure 0]
 //       [--envmap sky.exr | --background r,g,b] [--aperture R --focus-distance D]
 //       [--light-samples 1 --bsdf-samples 1] [--ao-radius R] [--igi-paths 64 --igi-sets 16]
-//       [--light-sampler bvh|power]
+//       [--light-sampler power|bvh]
 //
 // Every input is checked before rendering (scene loads, names, counts, output path); errors
 // are one line naming the flag or file. Progress on stderr; the last line on stdout gives time,
@@ -58,7 +58,7 @@ struct RenderCommandOptions {
     int igiPaths = 64;
     int igiSets = 16;
     float igiClamp = 0.0f;
-    std::string lightSampler = "bvh";
+    std::string lightSampler = "power";
 };
 
 std::vector<double> ParseNumbers(const std::string& text, size_t count, const std::string& flag,
@@ -238,8 +238,8 @@ void AddRenderCommand(CLI::App& app) {
     cmd->add_option("--ao-radius", o->aoRadius,
                     "ao: occlusion distance; <= 0: a quarter of the scene's bounding radius");
     cmd->add_option("--light-sampler", o->lightSampler,
-                    "Light selection: bvh (by importance at the shading point, pbrt-v4's light "
-                    "BVH) or power (by power alone)");
+                    "Light selection: power (by power alone) or bvh (by importance at the "
+                    "shading point, pbrt-v4's light BVH; for many lights at different distances)");
     cmd->add_option("--igi-paths", o->igiPaths, "igi: light paths per VPL set");
     cmd->add_option("--igi-sets", o->igiSets, "igi: number of VPL sets");
     cmd->add_option("--igi-clamp", o->igiClamp,

@@ -107,18 +107,26 @@ float LightImportance::operator()(const glm::vec3& p, const glm::vec3& n) const 
     bool hasNormal = n.x != 0.0f || n.y != 0.0f || n.z != 0.0f;
     if (d2 > radius2 && (cosThetaO > -1.0f || hasNormal)) {
         float invD = 1.0f / std::sqrt(d2);
-        float sinB = std::min(radius * invD, 1.0f), cosB = SafeSqrt(1.0f - sinB * sinB);
+        float sinB = std::min(radius * invD, 1.0f);
+        float cosB = -2.0f;  // computed when needed
         if (cosThetaO > -1.0f) {
             float cosW = glm::dot(w, d) * invD;
             if (twoSided) cosW = std::abs(cosW);
             cosW = std::clamp(cosW, -1.0f, 1.0f);
             float sinW = SafeSqrt(1.0f - cosW * cosW);
-            // theta' = max(0, theta_w - theta_o - theta_b)
-            float cosX = CosSubClamped(sinW, cosW, sinThetaO, cosThetaO);
-            float sinX = SinSubClamped(sinW, cosW, sinThetaO, cosThetaO);
-            cosThetaP = CosSubClamped(sinX, cosX, sinB, cosB);
+            // theta' = max(0, theta_w - theta_o - theta_b); theta_x = max(0, theta_w - theta_o)
+            float cosX = cosW, sinX = sinW;  // a single normal (theta_o = 0)
+            if (cosThetaO < 1.0f) {
+                cosX = CosSubClamped(sinW, cosW, sinThetaO, cosThetaO);
+                sinX = SinSubClamped(sinW, cosW, sinThetaO, cosThetaO);
+            }
+            if (cosX < 1.0f) {  // else p is inside the cone: cos(theta') = 1
+                cosB = SafeSqrt(1.0f - sinB * sinB);
+                cosThetaP = CosSubClamped(sinX, cosX, sinB, cosB);
+            }
         }
         if (hasNormal) {
+            if (cosB < -1.0f) cosB = SafeSqrt(1.0f - sinB * sinB);
             float cosI = std::clamp(-glm::dot(n, d) * invD, -1.0f, 1.0f);
             float sinI = SafeSqrt(1.0f - cosI * cosI);
             cosThetaI = CosSubClamped(sinI, cosI, sinB, cosB);
@@ -295,8 +303,9 @@ bool LightBvh::ChildProbabilities(int index, const glm::vec3& p, const glm::vec3
         i1 = c1.phi;
         sum = i0 + i1;
     }
-    *p0 = i0 / sum;
-    *p1 = i1 / sum;
+    float inv = 1.0f / sum;
+    *p0 = i0 * inv;
+    *p1 = i1 * inv;
     return true;
 }
 

@@ -8,8 +8,10 @@
 //   bvh    from the reference point: the infinite lights (directional, environment) together
 //          with probability count(infinite) / (count(infinite) + 1), uniformly among them; else
 //          a light of the light BVH over the others (light_bvh.h), by its importance at p
-//          (pbrt-v4's BVHLightSampler). The default.
-//   power  with probability proportional to power, wherever p is.
+//          (pbrt-v4's BVHLightSampler). For many lights at different distances.
+//   power  with probability proportional to power, wherever p is. The default: on the shipped
+//          scenes bvh's lower error per sample (up to 9%) does not pay for its traversal
+//          (4-13% more time), while on a floor under 64 small lamps its error is 4x lower.
 // A triangle's power is its emitted radiance times area times pi (times 2 if two-sided), the
 // radiance of an emissive texture averaged over 16 points of the triangle (see lights.cpp).
 // SampleEmission (light paths, no reference point) always chooses by power.
@@ -47,7 +49,7 @@ struct LightOptions {
     std::string envmap;              // .exr / .hdr lat-long image; "" = none
     glm::vec3 background{0.0f};      // constant radiance when there is no envmap
     float envmapScale = 1.0f;
-    std::string sampler = "bvh";     // light selection: one of ListLightSamplers()
+    std::string sampler = "power";   // light selection: one of ListLightSamplers()
 };
 
 // Valid values of LightOptions::sampler ("bvh", "power").
