@@ -30,7 +30,8 @@ inline float SinSubClamped(float sinA, float cosA, float sinB, float cosB) {
 
 // Angle between unit vectors, accurate also for nearly (anti)parallel ones.
 inline float AngleBetween(const glm::vec3& a, const glm::vec3& b) {
-    if (glm::dot(a, b) < 0.0f) return kPi - 2.0f * std::asin(std::min(glm::length(a + b) * 0.5f, 1.0f));
+    if (glm::dot(a, b) < 0.0f)
+        return kPi - 2.0f * std::asin(std::min(glm::length(a + b) * 0.5f, 1.0f));
     return 2.0f * std::asin(std::min(glm::length(a - b) * 0.5f, 1.0f));
 }
 

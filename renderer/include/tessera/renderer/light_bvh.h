@@ -13,14 +13,15 @@
 // Importance at p (distance d from the box centre, theta_w the angle between w and the
 // direction from the centre to p, theta_b the half-angle the box's bounding sphere subtends):
 //     theta' = max(0, theta_w - theta_o - theta_b),
-//     I = phi cos(theta') / max(d^2, r^2)   if theta' < theta_e, else 0,
+//     I = phi cos(theta') / max(d^2, r^2)   if theta' <= theta_e, else 0,
 // with r the radius of the box's bounding sphere (pbrt-v4 clamps d^2 with |diagonal| / 2,
 // which depends on the scene's units; r^2 does not). Traversal picks a child with probability
 // I_child / (I_0 + I_1), rescales u into the chosen interval and goes on; the pmf of a light
 // is the product along its path. Where neither child of an inner node reaches p (their bounds
 // are tighter than the node's, which did), the node splits by power instead, so that the pmfs
-// sum to one wherever a child of the root reaches p. Pmf() replays the same path from a per-light bit trail and the same
-// arithmetic, so it equals the pmf Sample() returns bit for bit.
+// sum to one wherever a child of the root reaches p. Pmf() replays the same path from a
+// per-light bit trail (64 bits: the build switches to median splits before a path could get
+// longer) and the same arithmetic, so it equals the pmf Sample() returns bit for bit.
 //
 // Build: top-down, one light per leaf; each split is the best of 12 buckets per axis by the
 // cost phi * M_omega(theta_o, theta_e) * A(box) of each side (M_omega the solid-angle measure
