@@ -11,23 +11,29 @@
 //   determinant is negative (so that counter-clockwise stays the front face).
 // - Meshes: primitives of mode TRIANGLES (4), TRIANGLE_STRIP (5) and TRIANGLE_FAN (6),
 //   indexed (UNSIGNED_BYTE/SHORT/INT) or not, attributes POSITION, NORMAL, TANGENT,
-//   TEXCOORD_0 (float or normalised integers), sparse accessors. POINTS and LINES primitives,
-//   TEXCOORD_n for n > 0, COLOR_0, skins and morph targets are skipped. Each primitive of each
-//   node instance becomes one Mesh. Non-finite NORMAL/TANGENT/TEXCOORD values drop that
-//   attribute (warning); normals are renormalised.
+//   TEXCOORD_0 (float or normalised integers), sparse accessors, and TEXCOORD_1 when a texture
+//   of the primitive's material reads it (textureInfo texCoord or KHR_texture_transform's
+//   override; a material reading TEXCOORD_1 on a primitive without it falls back to
+//   TEXCOORD_0 with a warning). A texture reading TEXCOORD_n, n >= 2, gets one warning and
+//   TEXCOORD_0. POINTS and LINES primitives, COLOR_0, skins and morph targets are skipped.
+//   Each primitive of each node instance becomes one Mesh. Non-finite NORMAL/TANGENT/TEXCOORD
+//   values drop that attribute (warning); normals are renormalised.
 // - Tangents: when a material has a normal map and TANGENT is absent, they are generated
 //   (tangents.h, MikkTSpace conventions); a primitive without NORMAL then gets flat normals.
 // - Materials: pbrMetallicRoughness factors and textures (metallic-roughness texture:
 //   G = roughness, B = metallic), normalTexture with scale, emissiveFactor/emissiveTexture,
 //   KHR_materials_emissive_strength, KHR_materials_specular (factor, colour, both textures),
 //   KHR_materials_ior, doubleSided. occlusionTexture is ignored (a path tracer computes
-//   occlusion), alpha modes and KHR_texture_transform are ignored with a warning, as are
-//   other extensions (e.g. KHR_materials_pbrSpecularGlossiness: the metallic-roughness
-//   fallback of the material is used).
+//   occlusion), alpha modes are ignored with a warning, as are other extensions (e.g.
+//   KHR_materials_pbrSpecularGlossiness: the metallic-roughness fallback of the material is
+//   used).
 // - Textures: images decoded with OpenImageIO (PNG, JPEG, ...) from files, data URIs or
 //   buffer views into linear float RGBA; baseColor, emissive and specularColor textures are
 //   converted from sRGB, the others are linear. Sampler wrap modes (REPEAT, CLAMP_TO_EDGE,
-//   MIRRORED_REPEAT); lookups are bilinear (texture.h), min/mag filters are not used.
+//   MIRRORED_REPEAT); KHR_texture_transform (offset, rotation, scale, texCoord) on every
+//   textureInfo (scene.h: TextureTransform). Lookups are trilinear on a MIP pyramid driven by
+//   the camera's pixel footprint (texture.h, material.h); the sampler's min/mag filters are
+//   not used.
 //   A glTF texture used both as colour and as data becomes two TextureImages.
 // - Cameras: perspective (yfov, aspectRatio, 0 when absent = from the image) and orthographic
 //   (xmag, ymag), from camera nodes in traversal order; the node's scale is removed from
