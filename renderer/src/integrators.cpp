@@ -52,7 +52,7 @@ glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const Sha
                          const glm::vec3& woL, float uLight, glm::vec2 u, float nL, float nB,
                          uint64_t* rays) {
     LightSample ls;
-    if (!c.lights->Sample(hit.p, uLight, u, &ls)) return glm::vec3(0.0f);
+    if (!c.lights->Sample(hit.p, hit.ng, uLight, u, &ls)) return glm::vec3(0.0f);
     if (glm::dot(ls.wi, hit.ng) <= 0.0f) return glm::vec3(0.0f);  // behind the surface
     glm::vec3 wiL = sp.frame.ToLocal(ls.wi);
     glm::vec3 f = sp.bsdf.Eval(woL, wiL);
@@ -63,10 +63,11 @@ glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const Sha
     return contribution * PowerHeuristic(nL, ls.pdf, nB, sp.bsdf.Pdf(woL, wiL));
 }
 
-// Emission found by a BSDF-sampled ray (from `from`, pdf bsdfPdf), MIS-weighted against nL
-// light samples. Returns 0 if the ray hits nothing emissive. *next receives the hit.
+// Emission found by a BSDF-sampled ray (from `from` with geometric normal fromN, pdf
+// bsdfPdf), MIS-weighted against nL light samples. Returns 0 if the ray hits nothing
+// emissive. *next receives the hit.
 glm::vec3 EmissionAlong(const SceneContext& c, const Ray& ray, const glm::vec3& from,
-                        float bsdfPdf, float nB, float nL, uint64_t* rays, bool* hitSomething,
+                        const glm::vec3& fromN, float bsdfPdf, float nB, float nL, uint64_t* rays, bool* hitSomething,
                         SurfaceHit* next) {
     ++*rays;
     if (!c.accel->Intersect(ray, kInfinity, next)) {
@@ -81,7 +82,7 @@ glm::vec3 EmissionAlong(const SceneContext& c, const Ray& ray, const glm::vec3& 
     if (tri.light < 0) return glm::vec3(0.0f);
     glm::vec3 le = c.materials->Emitted(*next, tri);
     if (IsBlack(le) || nL <= 0.0f) return le;
-    return le * PowerHeuristic(nB, bsdfPdf, nL, c.lights->PdfTriangle(from, *next, tri));
+    return le * PowerHeuristic(nB, bsdfPdf, nL, c.lights->PdfTriangle(from, fromN, *next, tri));
 }
 
 // Direct lighting at a hit: nL light samples and nB BSDF samples, multi-sample MIS.
@@ -103,8 +104,8 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
         if (glm::dot(wi, hit.ng) <= 0.0f) continue;
         bool hitSomething;
         SurfaceHit next;
-        glm::vec3 le = EmissionAlong(c, SpawnRay(hit, wi), hit.p, bs.pdf, float(nB), float(nL),
-                                     rays, &hitSomething, &next);
+        glm::vec3 le = EmissionAlong(c, SpawnRay(hit, wi), hit.p, hit.ng, bs.pdf, float(nB),
+                                     float(nL), rays, &hitSomething, &next);
         if (!IsBlack(le)) L += bs.f * le * (std::abs(bs.wi.z) / (bs.pdf * float(nB)));
     }
     return L;
@@ -123,7 +124,7 @@ class PathIntegrator final : public Integrator {
         glm::vec3 L(0.0f), beta(1.0f);
         Ray ray = cameraRay;
         float prevPdf = 0.0f;
-        glm::vec3 prevP(0.0f);
+        glm::vec3 prevP(0.0f), prevN(0.0f);  // the previous vertex (for the light pmf)
         for (int depth = 0;; ++depth) {
             SurfaceHit hit;
             ++*rays;
@@ -143,7 +144,7 @@ class PathIntegrator final : public Integrator {
                 if (!IsBlack(le)) {
                     float w = depth == 0 ? 1.0f
                                          : PowerHeuristic(1.0f, prevPdf, 1.0f,
-                                                          c.lights->PdfTriangle(prevP, hit, tri));
+                                                          c.lights->PdfTriangle(prevP, prevN, hit, tri));
                     L += beta * le * w;
                 }
             }
@@ -166,6 +167,7 @@ class PathIntegrator final : public Integrator {
             beta *= bs.f * (std::abs(bs.wi.z) / bs.pdf);
             prevPdf = bs.pdf;
             prevP = hit.p;
+            prevN = hit.ng;
             ray = SpawnRay(hit, wi);
             // Russian roulette (as pbrt-v4: its sample is drawn only when it is needed).
             if (depth >= 2 && MaxComponent(beta) < 1.0f) {
