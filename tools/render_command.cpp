@@ -9,7 +9,7 @@
 //
 // Every input is checked before rendering (scene loads, names, counts, output path); errors
 // are one line naming the flag or file. Progress on stderr; the last line on stdout gives time,
-// samples/s and rays/s of the sample loop.
+// samples/s and rays/s of the sample loop, and the rays per sample by kind.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -190,10 +190,14 @@ void RunRender(const RenderCommandOptions& o) {
     double seconds = std::max(stats.renderSeconds, 1e-9);
     std::string names;
     for (const std::string& output : o.outputs) names += (names.empty() ? "" : ", ") + output;
-    std::printf("%s: %dx%d, %d spp, %s, %s: %.3f s, %.3f M samples/s, %.2f M rays/s\n",
+    double perSample = 1.0 / double(std::max<uint64_t>(stats.samples, 1));
+    std::printf("%s: %dx%d, %d spp, %s, %s: %.3f s, %.3f M samples/s, %.2f M rays/s "
+                "(per sample %.2f closest-hit + %.2f shadow)\n",
                 names.c_str(), res.x, res.y, o.spp, sampler->Name().c_str(),
                 o.integrator.c_str(), stats.renderSeconds, double(stats.samples) / seconds * 1e-6,
-                double(stats.rays) / seconds * 1e-6);
+                double(stats.rays) / seconds * 1e-6,
+                double(stats.rays - stats.shadowRays) * perSample,
+                double(stats.shadowRays) * perSample);
 }
 
 }  // namespace

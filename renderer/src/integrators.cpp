@@ -25,8 +25,8 @@ inline Ray SpawnRay(const SurfaceHit& hit, const glm::vec3& dir) {
 
 // Shadow ray from a hit to a sampled light point (both ends offset off their surfaces).
 bool Unoccluded(const EmbreeScene& accel, const SurfaceHit& hit, const LightSample& ls,
-                uint64_t* rays) {
-    ++*rays;
+                RayCounts* rays) {
+    ++rays->shadow;
     glm::vec3 o = OffsetRayOrigin(hit.p, hit.pError, hit.ng, ls.wi);
     Ray r;
     r.o = o;
@@ -50,7 +50,7 @@ void FillAovs(const Ray& ray, const SurfaceHit& hit, const ShadingPoint& sp, Sam
 // the caller divides by nL.
 glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const ShadingPoint& sp,
                          const glm::vec3& woL, float uLight, glm::vec2 u, float nL, float nB,
-                         uint64_t* rays) {
+                         RayCounts* rays) {
     LightSample ls;
     if (!c.lights->Sample(hit.p, hit.ng, uLight, u, &ls)) return glm::vec3(0.0f);
     if (glm::dot(ls.wi, hit.ng) <= 0.0f) return glm::vec3(0.0f);  // behind the surface
@@ -67,9 +67,9 @@ glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const Sha
 // bsdfPdf), MIS-weighted against nL light samples. Returns 0 if the ray hits nothing
 // emissive. *next receives the hit.
 glm::vec3 EmissionAlong(const SceneContext& c, const Ray& ray, const glm::vec3& from,
-                        const glm::vec3& fromN, float bsdfPdf, float nB, float nL, uint64_t* rays, bool* hitSomething,
-                        SurfaceHit* next) {
-    ++*rays;
+                        const glm::vec3& fromN, float bsdfPdf, float nB, float nL,
+                        RayCounts* rays, bool* hitSomething, SurfaceHit* next) {
+    ++rays->closest;
     if (!c.accel->Intersect(ray, kInfinity, next)) {
         *hitSomething = false;
         if (!c.lights->HasEnvironment()) return glm::vec3(0.0f);
@@ -88,7 +88,7 @@ glm::vec3 EmissionAlong(const SceneContext& c, const Ray& ray, const glm::vec3& 
 // Direct lighting at a hit: nL light samples and nB BSDF samples, multi-sample MIS.
 glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const ShadingPoint& sp,
                          const glm::vec3& woL, int nL, int nB, samplers::Sampler& s,
-                         uint64_t* rays) {
+                         RayCounts* rays) {
     glm::vec3 L(0.0f);
     for (int i = 0; i < nL; ++i) {
         float uLight = s.Get1D();
@@ -118,7 +118,7 @@ class PathIntegrator final : public Integrator {
     explicit PathIntegrator(const IntegratorOptions& o) : options_(o) {}
     std::string Name() const override { return "path"; }
 
-    glm::vec3 Li(const Ray& cameraRay, samplers::Sampler& s, uint64_t* rays,
+    glm::vec3 Li(const Ray& cameraRay, samplers::Sampler& s, RayCounts* rays,
                  SampleAovs* aovs) const override {
         const SceneContext& c = ctx_;
         glm::vec3 L(0.0f), beta(1.0f);
@@ -127,7 +127,7 @@ class PathIntegrator final : public Integrator {
         glm::vec3 prevP(0.0f), prevN(0.0f);  // the previous vertex (for the light pmf)
         for (int depth = 0;; ++depth) {
             SurfaceHit hit;
-            ++*rays;
+            ++rays->closest;
             if (!c.accel->Intersect(ray, kInfinity, &hit)) {
                 if (c.lights->HasEnvironment()) {
                     glm::vec3 le = c.lights->EnvironmentLe(ray.d);
@@ -189,11 +189,11 @@ class DirectIntegrator final : public Integrator {
     explicit DirectIntegrator(const IntegratorOptions& o) : options_(o) {}
     std::string Name() const override { return "direct"; }
 
-    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, uint64_t* rays,
+    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, RayCounts* rays,
                  SampleAovs* aovs) const override {
         const SceneContext& c = ctx_;
         SurfaceHit hit;
-        ++*rays;
+        ++rays->closest;
         if (!c.accel->Intersect(ray, kInfinity, &hit)) return c.lights->EnvironmentLe(ray.d);
         const Triangle& tri = c.accel->GetTriangle(hit.triangle);
         glm::vec3 L = c.materials->Emitted(hit, tri);
@@ -219,11 +219,11 @@ class AoIntegrator final : public Integrator {
         return true;
     }
 
-    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, uint64_t* rays,
+    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, RayCounts* rays,
                  SampleAovs* aovs) const override {
         const SceneContext& c = ctx_;
         SurfaceHit hit;
-        ++*rays;
+        ++rays->closest;
         if (!c.accel->Intersect(ray, kInfinity, &hit)) return glm::vec3(0.0f);
         const Triangle& tri = c.accel->GetTriangle(hit.triangle);
         ShadingPoint sp;
@@ -231,7 +231,7 @@ class AoIntegrator final : public Integrator {
         FillAovs(ray, hit, sp, aovs);
         glm::vec3 wi = sp.frame.FromLocal(SampleCosineHemisphere(Get2(s)));
         if (glm::dot(wi, hit.ng) <= 0.0f) return glm::vec3(0.0f);
-        ++*rays;
+        ++rays->shadow;
         return c.accel->Occluded(SpawnRay(hit, wi), radius_) ? glm::vec3(0.0f) : glm::vec3(1.0f);
     }
 
@@ -307,11 +307,11 @@ class IgiIntegrator final : public Integrator {
         return true;
     }
 
-    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, uint64_t* rays,
+    glm::vec3 Li(const Ray& ray, samplers::Sampler& s, RayCounts* rays,
                  SampleAovs* aovs) const override {
         const SceneContext& c = ctx_;
         SurfaceHit hit;
-        ++*rays;
+        ++rays->closest;
         if (!c.accel->Intersect(ray, kInfinity, &hit)) return c.lights->EnvironmentLe(ray.d);
         const Triangle& tri = c.accel->GetTriangle(hit.triangle);
         glm::vec3 L = c.materials->Emitted(hit, tri);
@@ -339,7 +339,7 @@ class IgiIntegrator final : public Integrator {
             glm::vec3 fv = v.bsdf.Eval(v.wiLocal, wvL);
             if (IsBlack(fv)) continue;
             float g = std::abs(wiL.z) * std::abs(wvL.z) / std::max(dist2, minDistance2_);
-            ++*rays;
+            ++rays->shadow;
             Ray shadow;
             shadow.o = OffsetRayOrigin(hit.p, hit.pError, hit.ng, wi);
             glm::vec3 target = OffsetRayOrigin(v.p, v.pError, v.ng, -wi);

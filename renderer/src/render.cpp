@@ -54,7 +54,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     std::vector<std::optional<FilmTile>> finished(tiles.size());
     size_t nextToMerge = 0;
     std::mutex mergeMutex;
-    std::atomic<uint64_t> totalSamples{0}, totalRays{0}, totalDiscarded{0};
+    std::atomic<uint64_t> totalSamples{0}, totalRays{0}, totalShadowRays{0}, totalDiscarded{0};
     std::atomic<size_t> tilesDone{0};
     const bool aovs = filmOptions.aovs;
 
@@ -63,7 +63,8 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
         const Bounds2i& bounds = tiles[index];
         std::unique_ptr<samplers::Sampler> s = sampler.Clone();
         FilmTile tile = film->MakeTile(bounds);
-        uint64_t rays = 0, samples = 0, discarded = 0;
+        RayCounts rays;
+        uint64_t samples = 0, discarded = 0;
         SampleAovs aov;
         for (int y = bounds.y0; y < bounds.y1; ++y) {
             for (int x = bounds.x0; x < bounds.x1; ++x) {
@@ -87,7 +88,8 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
             }
         }
         totalSamples += samples;
-        totalRays += rays;
+        totalRays += rays.closest + rays.shadow;
+        totalShadowRays += rays.shadow;
         totalDiscarded += discarded;
         {
             std::lock_guard<std::mutex> lock(mergeMutex);
@@ -122,6 +124,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     stats->renderSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
     stats->samples = totalSamples;
     stats->rays = totalRays;
+    stats->shadowRays = totalShadowRays;
     stats->discarded = totalDiscarded;
     return true;
 }

@@ -42,6 +42,12 @@ struct IntegratorOptions {
     uint64_t seed = 0;       // igi: VPL tracing
 };
 
+// Rays an integrator traced, by kind (Embree's closest-hit and any-hit queries).
+struct RayCounts {
+    uint64_t closest = 0;  // camera and bounce rays (rtcIntersect1)
+    uint64_t shadow = 0;   // visibility tests (rtcOccluded1)
+};
+
 struct SceneContext {
     const Scene* scene = nullptr;
     const EmbreeScene* accel = nullptr;
@@ -60,7 +66,7 @@ class Integrator {
     }
     // Radiance along a camera ray (unit direction). The sampler is positioned after the camera
     // dimensions. *rays counts the rays traced; aovs (may be null) gets first-hit data.
-    virtual glm::vec3 Li(const Ray& ray, samplers::Sampler& sampler, uint64_t* rays,
+    virtual glm::vec3 Li(const Ray& ray, samplers::Sampler& sampler, RayCounts* rays,
                          SampleAovs* aovs) const = 0;
 
   protected:

@@ -34,6 +34,7 @@ struct RenderStats {
     double renderSeconds = 0.0;  // the sample loop
     uint64_t samples = 0;        // camera samples
     uint64_t rays = 0;           // every ray traced (camera, bounce, shadow)
+    uint64_t shadowRays = 0;     // of which visibility tests
     uint64_t discarded = 0;      // samples with non-finite radiance, replaced by 0
 };
 
