@@ -28,6 +28,7 @@
 #include "tessera/renderer/embree_scene.h"
 #include "tessera/renderer/gltf_loader.h"
 #include "tessera/renderer/scene.h"
+#include "tessera/tiling/lattice_hash.h"
 
 namespace tr = tessera::renderer;
 
@@ -55,15 +56,12 @@ struct Data {
     std::vector<BenchRay> camera, diffuse, shadow;
 };
 
-// splitmix64 -> [0, 1) floats: deterministic, no std::random_device.
+// splitmix64 (tiling::MixBits of a Weyl sequence) -> [0, 1) floats: deterministic.
 struct Rng {
     uint64_t s;
     float Next() {
-        uint64_t z = (s += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        z ^= z >> 31;
-        return float(z >> 40) * (1.0f / 16777216.0f);
+        return float(tessera::tiling::MixBits(s += 0x9E3779B97F4A7C15ull) >> 40) *
+               (1.0f / 16777216.0f);
     }
 };
 

@@ -4,6 +4,7 @@
 #include <functional>
 #include <numeric>
 
+#include "tessera/tiling/lattice_hash.h"
 #include "tessera/tiling/packing_search.h"
 
 namespace tessera::tiling {
@@ -17,12 +18,7 @@ bool Fail(std::string* error, const std::string& message) {
 // Small deterministic generator for the randomised searches.
 struct SplitMix {
     uint64_t state;
-    uint64_t Next() {
-        uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-        return z ^ (z >> 31);
-    }
+    uint64_t Next() { return MixBits(state += 0x9e3779b97f4a7c15ull); }
 };
 
 // Column-Latin de Bruijn backtracking: a[0] = a[1] = 0 (rotate the window (0, 0) to the
