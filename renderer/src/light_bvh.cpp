@@ -187,7 +187,7 @@ void LightBvh::Build(const std::vector<LightBounds>& lights) {
 }
 
 LightBounds LightBvh::BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end,
-                             int depth, uint64_t trail) {
+                                     int depth, uint64_t trail) {
     const int index = static_cast<int>(nodes_.size());
     nodes_.emplace_back();
     depth_ = std::max(depth_, depth);

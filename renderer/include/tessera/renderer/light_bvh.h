@@ -3,10 +3,10 @@
 // (emissive triangles, point and spot lights), traversed with one uniform sample to choose a
 // light with probability roughly proportional to its contribution at a reference point. This
 // is pbrt-v4's BVHLightSampler (after Conty Estevez and Kulla 2018, "Importance Sampling of
-// Many Lights with Adaptive Tree Splitting"). The integrators give only the point (the
-// point-only form, receiver normal n = 0); with a normal n, lights entirely below the plane
-// through p normal to n get importance 0 and the rest are weighted by the bound on the
-// receiver's cosine, cos(max(0, theta_i - theta_b)).
+// Many Lights with Adaptive Tree Splitting"). The integrators give the point and the
+// receiver's geometric normal n: lights entirely below the plane through p normal to n get
+// importance 0 and the rest are weighted by the bound on the receiver's cosine,
+// cos(max(0, theta_i - theta_b)); n = 0 gives the point-only form.
 //
 // Every node stores LightBounds: a box, the summed power phi, a cone of emitter normals
 // (axis w, half-angle theta_o) and the angle theta_e past a normal within which light leaves.
@@ -103,7 +103,8 @@ class LightBvh {
         LightBounds bounds;
         int light = -1;
     };
-    // Returns the node's bounds; `bounds` collects every node's (build time only).
+    // Builds the subtree over items [begin, end) (reordering them) and returns its bounds;
+    // `trail` is the path from the root, as bits.
     LightBounds BuildRecursive(std::vector<BuildItem>& items, size_t begin, size_t end,
                                int depth, uint64_t trail);
     // Probabilities of the two children of interior node `index` at p (the one computation
