@@ -177,7 +177,7 @@ bool EmbreeScene::Intersect(const Ray& ray, float tMax, SurfaceHit* hit) const {
     glm::vec3 b(1.0f - u - v, u, v);
     // Interpolating the vertices (rather than o + t d) gives a point whose error bound is
     // small and known (pbrt-v4 Sec. 6.8).
-    hit->p = b.x * tri.p0 + b.y * tri.p1 + b.z * tri.p2;
+    hit->p = tri.PointAt(b);
     hit->pError = tri.PointError(b);
     hit->b = b;
     hit->t = rh.ray.tfar;

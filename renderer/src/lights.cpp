@@ -334,7 +334,7 @@ bool LightSet::Sample(const glm::vec3& p, const glm::vec3& nRef, float uLight, g
     case Light::Type::Triangle: {
         const Triangle& tri = accel_->GetTriangle(l.triangle);
         glm::vec3 b = SampleUniformTriangle(u);
-        glm::vec3 pl = b.x * tri.p0 + b.y * tri.p1 + b.z * tri.p2;
+        glm::vec3 pl = tri.PointAt(b);
         glm::vec3 d = pl - p;
         float dist2 = glm::dot(d, d);
         if (!(dist2 > 0.0f)) return false;
@@ -423,7 +423,7 @@ bool LightSet::SampleEmission(float uLight, glm::vec2 uPos, glm::vec2 uDir, Ray*
     case Light::Type::Triangle: {
         const Triangle& tri = accel_->GetTriangle(l.triangle);
         glm::vec3 b = SampleUniformTriangle(uPos);
-        glm::vec3 p = b.x * tri.p0 + b.y * tri.p1 + b.z * tri.p2;
+        glm::vec3 p = tri.PointAt(b);
         bool twoSided = materials_->IsDoubleSided(tri.material);
         bool front = true;
         float sideProb = 1.0f;

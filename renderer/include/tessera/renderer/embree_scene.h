@@ -21,6 +21,8 @@ struct RTCSceneTy;
 namespace tessera::renderer {
 
 struct Triangle {
+    // The point at barycentrics b (of p0, p1, p2), and its floating-point error bound.
+    glm::vec3 PointAt(const glm::vec3& b) const { return b.x * p0 + b.y * p1 + b.z * p2; }
     glm::vec3 PointError(const glm::vec3& b) const {
         return BarycentricError(b, p0, p1, p2, maxAbs);
     }
