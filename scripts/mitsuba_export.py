@@ -39,7 +39,11 @@ import os
 import struct
 import sys
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:
+    sys.exit("mitsuba_export.py: needs numpy: run it with .venv-mitsuba/bin/python "
+             "(scripts/bench-mitsuba.sh creates that environment)")
 
 COMPONENT_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16,
                     5125: np.uint32, 5126: np.float32}
