@@ -12,7 +12,7 @@
 //   power  with probability proportional to power, wherever p is. The default: on the shipped
 //          scenes bvh's lower error per sample (16% on emission-strength, with the receiver's
 //          normal) does not pay for its traversal (about as much more time), while on a floor
-//          under 64 small lamps its error is 4x lower (README, renderer section).
+//          under 64 small lamps its error is about 5x lower (README, renderer section).
 // A triangle's power is its emitted radiance times area times pi (times 2 if two-sided), the
 // radiance of an emissive texture averaged over 16 points of the triangle (see lights.cpp).
 // SampleEmission (light paths, no reference point) always chooses by power.
