@@ -10,7 +10,7 @@ source "$(dirname "$0")/common.sh"
 RES="${RES:-96x72}"
 samplers="$(available_samplers "$ALL_SAMPLERS")"
 flags=(--integrator direct --res "$RES")
-if "$TESSERA" msecurve --help | grep -q -- --pixel-sampler; then
+if grep -q -- --pixel-sampler <<<"$("$TESSERA" msecurve --help)"; then
   flags+=(--pixel-sampler independent)
 fi
 reference direct "$SCENES/direct.gltf" "${flags[@]}"

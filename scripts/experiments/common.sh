@@ -3,7 +3,7 @@
 # summary.csv, mse.png, mse_time.png and report.html in out/experiments/<name>/.
 #
 # Environment: TESSERA (default build/tools/tessera), RES (resolution), SEEDS, SPP, REF_SPP,
-# OUT (default out/experiments). The defaults are small enough for a shared 2-core machine;
+# OUT (default out/experiments), REFERENCES_ONLY=1 (render the references, skip the sweeps). The defaults are small enough for a shared 2-core machine;
 # the thesis's sizes are noted in each script.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -42,11 +42,14 @@ reference() {
   fi
 }
 
-# sweep NAME SCENE SAMPLERS FLAGS...: the msecurve run of an experiment.
+# sweep NAME SCENE SAMPLERS FLAGS...: the msecurve run of an experiment, into OUT/NAME, against
+# OUT/NAME/reference.exr (or OUT/REF_NAME/reference.exr).
 sweep() {
   local name="$1" scene="$2" samplers="$3"
   shift 3
-  nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/$name/reference.exr" \
+  # REFERENCES_ONLY=1: only the (slow, sampler-independent) references, made ahead of the sweeps.
+  [[ -z "${REFERENCES_ONLY:-}" ]] || return 0
+  nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/${REF_NAME:-$name}/reference.exr" \
     --samplers "$samplers" --seeds "${SEEDS:-4}" --spp "${SPP:-1,2,4,8,16,32,64}" "$@" \
     -o "$OUT/$name"
   echo "$name: $OUT/$name/report.html"
