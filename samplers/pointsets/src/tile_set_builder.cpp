@@ -8,6 +8,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 
 #include "tessera/pointsets/ccvt.h"
@@ -97,6 +98,8 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
     if (opt.method == TileSetMethod::Fpo) {
         FpoOptions o;
         o.targetMindist = 0;  // the fixed points set deltaX; stop on the gain
+        // Edges and interiors (fixed points) use the restricted variant; corners the default.
+        if (fixed > 0) o.variant = opt.options->restrictedFpoVariant;
         o.minGain = 1e-7;
         o.maxIterations = opt.options->fpoIterations;
         o.fixedCount = fixed;
@@ -250,6 +253,7 @@ class Builder {
         polys.push_back(RectPolygon({1.5, -0.5}, {2.5, 2.5}, s));
         polys.push_back(RectPolygon({0.5, 1.5}, {1.5, 2.5}, s));
         const DisallowedRegion region(polys);
+        const size_t frameCount = pts.size();
         // Stand-ins outside the frame's bounding box: a hexagonal lattice of density nt.
         const double lo = O.x - h, hi = O.x + 1 + h;
         // FPO only: restricted CCVT spreads its samples over the area the points represent
@@ -262,13 +266,28 @@ class Builder {
         }
         const size_t fixed = pts.size();
         const size_t fill = size_t(nt_) - local.size();
-        tiling::SplitMix64 rng(seed);
-        while (pts.size() < fixed + fill) {
-            const Point2d p{O.x + tiling::ToUnitDouble(rng.Next()), O.y + tiling::ToUnitDouble(rng.Next())};
-            if (!region.Contains({p.x * s, p.y * s})) pts.push_back(p);
+        // Restarts: the interior is optimised from several seeded fills and the one whose
+        // closest pair (interior against interior and frame) is widest is kept. That pair is
+        // the tile's contribution to the set's deltaX; FPO itself raises the average mindist.
+        std::vector<Point2d> best;
+        double bestScore = -1;
+        for (int r = 0; r < std::max(1, o_.restarts); ++r) {
+            const uint64_t trialSeed = r == 0 ? seed : tiling::MixBits(seed + uint64_t(r));
+            std::vector<Point2d> trial(pts.begin(), pts.begin() + ptrdiff_t(fixed));
+            tiling::SplitMix64 rng(trialSeed);
+            while (trial.size() < fixed + fill) {
+                const Point2d p{O.x + tiling::ToUnitDouble(rng.Next()), O.y + tiling::ToUnitDouble(rng.Next())};
+                if (!region.Contains({p.x * s, p.y * s})) trial.push_back(p);
+            }
+            if (!Optimize(opt_, trial, fixed, L, &region, trialSeed + 1, error))
+                return Fail("tile " + std::to_string(index), error);
+            const double score = o_.restarts > 1 ? ClosestInteriorPair(trial, frameCount, fixed) : 0;
+            if (score > bestScore) {
+                bestScore = score;
+                best = trial;
+            }
         }
-        if (!Optimize(opt_, pts, fixed, L, &region, seed + 1, error))
-            return Fail("tile " + std::to_string(index), error);
+        pts = std::move(best);
         for (size_t k = fixed; k < pts.size(); ++k) {
             const Point2d p{pts[k].x - O.x, pts[k].y - O.y};
             if (!(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1) || InTileFrame(p, d_))
@@ -289,6 +308,22 @@ class Builder {
             tile->partitions.push_back(std::move(subset));
         }
         return true;
+    }
+
+    // The smallest distance from an interior point (pts[fixed..]) to any other interior or
+    // frame point (pts[0, frameCount)); the stand-ins between are farther than the frame.
+    static double ClosestInteriorPair(const std::vector<Point2d>& pts, size_t frameCount,
+                                      size_t fixed) {
+        double best = std::numeric_limits<double>::infinity();
+        for (size_t k = fixed; k < pts.size(); ++k) {
+            auto consider = [&](size_t j) {
+                const double dx = pts[k].x - pts[j].x, dy = pts[k].y - pts[j].y;
+                best = std::min(best, dx * dx + dy * dy);
+            };
+            for (size_t j = 0; j < frameCount; ++j) consider(j);
+            for (size_t j = k + 1; j < pts.size(); ++j) consider(j);
+        }
+        return std::sqrt(best);
     }
 
     std::vector<int> PartitionSizes() const {

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/pointsets/fpo.h"
 #include "tessera/samplers/point_tile_set.h"
 #include "tessera/tiling/tile_set.h"
 
@@ -55,6 +56,11 @@ struct TileSetBuildOptions {
     // selectable so that Table 4.2 can be reproduced by the thesis's algorithm.
     bool ccvtThesisStep = false;
     int fpoIterations = 60;        // cap on FPO iterations per job
+    // Each tile interior is optimised from this many seeded fills; the one with the widest
+    // closest pair is kept (1: a single fill, the thesis's construction).
+    int restarts = 1;
+    // The FPO variant of the restricted jobs (edges and interiors; corners use the default).
+    FpoVariant restrictedFpoVariant = FpoVariant::Hybrid;
     int jobs = 0;                  // worker threads; 0: all cores
     int shardIndex = 0, shardCount = 0;  // build only the tiles of this shard (0: all)
     std::string buildText;         // recorded in the header (the command line, version)
