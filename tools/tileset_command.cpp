@@ -54,8 +54,8 @@ constexpr const char* kVersion = "tessera-0.1.0";
 
 struct BuildOptions {
     std::string method = "fpo", set = "complete", exclude, output, shard;
-    int colors = 2, nt = 64, jobs = 0, ccvtSamples = 256, iterations = 0, restarts = 1;
-    std::string fpoVariant = "hybrid";
+    int colors = 2, nt = 64, jobs = 0, ccvtSamples = 256, iterations = 0, restarts = 0;
+    std::string fpoVariant = "local";
     uint64_t seed = 1;
     double edge = 0;
     std::string ccvtStep = "improved";
@@ -198,7 +198,7 @@ void RunBuild(const BuildOptions& o) {
     b.ccvtThesisStep = o.ccvtStep == "thesis";
     if (o.iterations < 0 || o.iterations > 100000) throw CommandError("--iterations: expected 0..100000");
     if (o.iterations > 0) b.fpoIterations = b.ccvtIterations = o.iterations;
-    if (o.restarts < 1 || o.restarts > 64) throw CommandError("--restarts: expected 1..64");
+    if (o.restarts < 0 || o.restarts > 256) throw CommandError("--restarts: expected 0..256");
     b.restarts = o.restarts;
     if (o.fpoVariant == "local") b.restrictedFpoVariant = pointsets::FpoVariant::Local;
     else if (o.fpoVariant == "global") b.restrictedFpoVariant = pointsets::FpoVariant::Global;
@@ -225,8 +225,8 @@ void RunBuild(const BuildOptions& o) {
                              (o.ccvtStep != "improved" ? " --ccvt-step " + o.ccvtStep : std::string())
                        : "") +
                   (o.iterations > 0 ? " --iterations " + std::to_string(o.iterations) : "") +
-                  (o.restarts > 1 ? " --restarts " + std::to_string(o.restarts) : "") +
-                  (o.fpoVariant != "hybrid" ? " --fpo-variant " + o.fpoVariant : "");
+                  (o.restarts > 0 ? " --restarts " + std::to_string(o.restarts) : "") +
+                  (o.fpoVariant != "local" ? " --fpo-variant " + o.fpoVariant : "");
     CheckWritable(o.output, "-o");
 
     const auto wall0 = std::chrono::steady_clock::now();
@@ -565,7 +565,7 @@ void AddTilesetCommands(CLI::App& app) {
     build->add_option("--ccvt-samples", bo->ccvtSamples, "CCVT samples per site");
     build->add_option("--ccvt-step", bo->ccvtStep, "CCVT restricted step: improved or thesis (4.5)");
     build->add_option("--iterations", bo->iterations, "Cap on optimiser iterations per job (0: default)");
-    build->add_option("--restarts", bo->restarts, "Optimise each tile interior from K fills, keep the widest closest pair");
+    build->add_option("--restarts", bo->restarts, "Optimise each tile interior K times, keep the widest closest pair (0: 16 FPO, 1 CCVT)");
     build->add_option("--fpo-variant", bo->fpoVariant, "FPO variant of the edges and interiors: local, global or hybrid");
     build->add_option("--jobs", bo->jobs, "Worker threads (0: all cores); the output does not depend on it");
     build->add_option("--shard", bo->shard, "i/N: build only shard i of N (a partial file for merge)");

@@ -85,8 +85,10 @@ TEST(TiledSampler, MeanCountIsSppAndTheDistributionIsReported) {
 
 TEST(TiledSampler, FilmSetHasNoSeamsAndTheTileSetsMindist) {
     // Every image-plane point of a 48 x 40 film at spp 4, as one open-domain set: its mindist
-    // (relative to dmax of spp per pixel) is the tile set's worst case over all 2x2 blocks of
-    // tiles (the builder's seam-mindist), never less: the tiling has no seams.
+    // (relative to dmax of spp per pixel) is never less than the tile set's worst case over
+    // any tiling, min(seam mindist over all 2x2 blocks, mindist inside a tile): the tiling
+    // has no seams. (The packing's mindist is min(inside, the packing's own seams) >= that
+    // worst case, so min(header.mindist, header.seamMindist) is it.)
     const PointTileSetHeader header = HeaderOf("fpo-c2-complete-nt64.tset");
     const Point2i res{48, 40};
     auto s = Make("fpo-tiled", 4, 3, res);
@@ -103,14 +105,14 @@ TEST(TiledSampler, FilmSetHasNoSeamsAndTheTileSetsMindist) {
     const double mind = RelativeMindist(pts, double(pts.size()) / 4.0, false);
     std::printf("film set: %zu points, deltaX %.4f; tile set mindist %.4f seam-mindist %.4f\n",
                 pts.size(), mind, header.mindist, header.seamMindist);
-    EXPECT_GE(mind, header.seamMindist * (1 - 1e-3));
+    EXPECT_GE(mind, std::min(header.seamMindist, header.mindist) * (1 - 1e-3));
     EXPECT_LE(mind, header.mindist * 1.05);
 }
 
 TEST(TiledSampler, WholeTilePixelSetsKeepTheTileSetsMindist) {
     // A pixel holding n = 16 or 64 samples draws each dimension pair from whole tiles (one
     // tile of nt = n on the 1 x 1 lattice), Cranley-Patterson rotated: the toroidal mindist is
-    // at least the set's seam mindist.
+    // at least the set's worst case min(seam mindist, mindist inside a tile).
     auto s = Make("fpo-tiled", 16, 1, {32, 32});
     for (int n : {16, 64}) {
         const PointTileSetHeader h =
@@ -124,7 +126,7 @@ TEST(TiledSampler, WholeTilePixelSetsKeepTheTileSetsMindist) {
                     Point2f p = s->Get2D();
                     pts.push_back({p.x, p.y});
                 }
-                EXPECT_GE(RelativeMindist(pts, 1.0, true), h.seamMindist * (1 - 1e-3))
+                EXPECT_GE(RelativeMindist(pts, 1.0, true), std::min(h.seamMindist, h.mindist) * (1 - 1e-3))
                     << "n " << n << " dimension " << d;
             }
     }

@@ -271,17 +271,29 @@ class Builder {
         // the tile's contribution to the set's deltaX; FPO itself raises the average mindist.
         std::vector<Point2d> best;
         double bestScore = -1;
-        for (int r = 0; r < std::max(1, o_.restarts); ++r) {
+        const int restarts = Restarts(o_);
+        for (int r = 0; r < restarts; ++r) {
             const uint64_t trialSeed = r == 0 ? seed : tiling::MixBits(seed + uint64_t(r));
             std::vector<Point2d> trial(pts.begin(), pts.begin() + ptrdiff_t(fixed));
             tiling::SplitMix64 rng(trialSeed);
+            // The later half of the restarts perturb the best interior so far (a basin hop of
+            // a tenth of dmax) instead of starting afresh: large interiors gain more that way.
+            if (r > 0 && 2 * r >= restarts) {
+                const double a = 0.1 * MaxMindist(size_t(nt_));
+                for (size_t k = fixed; k < best.size(); ++k) {
+                    Point2d p{best[k].x + a * (2 * tiling::ToUnitDouble(rng.Next()) - 1),
+                              best[k].y + a * (2 * tiling::ToUnitDouble(rng.Next()) - 1)};
+                    if (region.Contains({p.x * s, p.y * s})) p = best[k];
+                    trial.push_back(p);
+                }
+            }
             while (trial.size() < fixed + fill) {
                 const Point2d p{O.x + tiling::ToUnitDouble(rng.Next()), O.y + tiling::ToUnitDouble(rng.Next())};
                 if (!region.Contains({p.x * s, p.y * s})) trial.push_back(p);
             }
             if (!Optimize(opt_, trial, fixed, L, &region, trialSeed + 1, error))
                 return Fail("tile " + std::to_string(index), error);
-            const double score = o_.restarts > 1 ? ClosestInteriorPair(trial, frameCount, fixed) : 0;
+            const double score = restarts > 1 ? ClosestInteriorPair(trial, frameCount, fixed) : 0;
             if (score > bestScore) {
                 bestScore = score;
                 best = trial;
@@ -363,6 +375,10 @@ class Builder {
 };
 
 }  // namespace
+
+int Restarts(const TileSetBuildOptions& o) {
+    return o.restarts > 0 ? o.restarts : (o.method == TileSetMethod::Fpo ? 16 : 1);
+}
 
 double OctagonEdge(TileSetMethod method, int pointsPerTile, double relativeEdge) {
     const double rel = relativeEdge > 0 ? relativeEdge : (method == TileSetMethod::Fpo ? 0.925 : 0.75);

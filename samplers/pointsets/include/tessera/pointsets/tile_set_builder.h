@@ -56,11 +56,15 @@ struct TileSetBuildOptions {
     // selectable so that Table 4.2 can be reproduced by the thesis's algorithm.
     bool ccvtThesisStep = false;
     int fpoIterations = 60;        // cap on FPO iterations per job
-    // Each tile interior is optimised from this many seeded fills; the one with the widest
-    // closest pair is kept (1: a single fill, the thesis's construction).
-    int restarts = 1;
+    // Each tile interior is optimised this many times, the first half from seeded fills,
+    // the rest from a perturbation of the best so far, and the one whose closest pair is
+    // widest is kept (the set's deltaX is that pair; FPO itself raises the average mindist).
+    // 1: one fill, the thesis's construction. 0: 16 for FPO, 1 for CCVT (Restarts()).
+    int restarts = 0;
     // The FPO variant of the restricted jobs (edges and interiors; corners use the default).
-    FpoVariant restrictedFpoVariant = FpoVariant::Hybrid;
+    // Local beats hybrid there: over restarts it reaches a wider closest pair
+    // (docs/tilesets.md, "Restarts and the local variant").
+    FpoVariant restrictedFpoVariant = FpoVariant::Local;
     int jobs = 0;                  // worker threads; 0: all cores
     int shardIndex = 0, shardCount = 0;  // build only the tiles of this shard (0: all)
     std::string buildText;         // recorded in the header (the command line, version)
@@ -78,6 +82,7 @@ struct TileSetFrame {
 using BuildProgress = std::function<void(double fraction, const std::string& detail)>;
 
 double OctagonEdge(samplers::TileSetMethod method, int pointsPerTile, double relativeEdge);
+int Restarts(const TileSetBuildOptions& options);  // options.restarts, or the method's default
 
 // Builds the set (or one shard of it). The header metrics are left unmeasured.
 bool BuildPointTileSet(const TileSetBuildOptions& options, samplers::PointTileSet* out,
