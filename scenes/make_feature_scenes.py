@@ -151,12 +151,18 @@ def checker(n=8):
 def glass_scene(path):
     b = Builder()
     b.gltf["extensionsUsed"] = ["KHR_materials_transmission", "KHR_materials_ior",
-                                "KHR_materials_volume", "KHR_materials_emissive_strength"]
+                                "KHR_materials_volume", "KHR_materials_emissive_strength",
+                                "KHR_materials_specular"]
+    # The floor, wall and lamp are matte (KHR_materials_specular 0: Lambert, as the shipped
+    # Cornell box), so that Mitsuba 3's `diffuse` is the same material and the comparison with
+    # Mitsuba (docs/renderer-gltf.md) measures the glass, not two different opaque BRDFs.
+    matte = {"KHR_materials_specular": {"specularFactor": 0.0}}
     floor = b.material({"name": "checker floor", "pbrMetallicRoughness": {
         "baseColorTexture": {"index": b.texture(checker())}, "metallicFactor": 0.0,
-        "roughnessFactor": 0.8}})
+        "roughnessFactor": 1.0}, "extensions": matte})
     wall = b.material({"name": "wall", "pbrMetallicRoughness": {
-        "baseColorFactor": [0.75, 0.72, 0.65, 1], "metallicFactor": 0.0, "roughnessFactor": 1.0}})
+        "baseColorFactor": [0.75, 0.72, 0.65, 1], "metallicFactor": 0.0, "roughnessFactor": 1.0},
+        "extensions": matte})
     glass = b.material({"name": "glass with volume", "pbrMetallicRoughness": {
         "baseColorFactor": [1, 1, 1, 1], "metallicFactor": 0.0, "roughnessFactor": 0.02},
         "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0},
@@ -169,8 +175,9 @@ def glass_scene(path):
                                  "roughnessFactor": 0.35},
         "extensions": {"KHR_materials_transmission": {"transmissionFactor": 1.0}}})
     lamp = b.material({"name": "lamp", "emissiveFactor": [1, 0.95, 0.85],
-        "pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1]},
-        "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 12.0}}})
+        "pbrMetallicRoughness": {"baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0.0},
+        "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 12.0},
+                       "KHR_materials_specular": {"specularFactor": 0.0}}})
     quad(b, "floor", [(-3, 0, 2), (3, 0, 2), (3, 0, -2), (-3, 0, -2)], floor, 6.0)
     quad(b, "back wall", [(-3, 0, -2), (3, 0, -2), (3, 3, -2), (-3, 3, -2)], wall)
     sphere(b, "glass sphere", (-0.6, 0.55, 0.0), 0.55, glass)

@@ -151,16 +151,20 @@ def traverse(doc):
             stack.append((child, world))
 
 
-def write_ply(path, positions, normals, faces):
+def write_ply(path, positions, normals, faces, uvs=None):
     n, m = len(positions), len(faces)
     header = ["ply", "format binary_little_endian 1.0", f"element vertex {n}",
               "property float x", "property float y", "property float z"]
     if normals is not None:
         header += ["property float nx", "property float ny", "property float nz"]
+    if uvs is not None:
+        header += ["property float u", "property float v"]
     header += [f"element face {m}", "property list uchar int vertex_indices", "end_header"]
     verts = positions.astype("<f4")
     if normals is not None:
         verts = np.hstack([verts, normals.astype("<f4")])
+    if uvs is not None:
+        verts = np.hstack([verts, uvs.astype("<f4")])
     face_rec = np.zeros(m, dtype=[("n", "u1"), ("i", "<i4", 3)])
     face_rec["n"] = 3
     face_rec["i"] = faces
@@ -173,7 +177,8 @@ def write_ply(path, positions, normals, faces):
 def material_params(doc, index):
     if index is None:
         return {"base": [1, 1, 1], "matte": True, "metallic": 1.0, "roughness": 1.0,
-                "double_sided": False, "emission": [0, 0, 0]}
+                "double_sided": False, "emission": [0, 0, 0], "transmission": 0.0,
+                "ior": 1.5, "volume": None, "texture": None}
     mat = doc["materials"][index]
     pbr = mat.get("pbrMetallicRoughness", {})
     ext = mat.get("extensions", {})
@@ -183,23 +188,117 @@ def material_params(doc, index):
     ior = float(ext.get("KHR_materials_ior", {}).get("ior", 1.5))
     strength = float(ext.get("KHR_materials_emissive_strength", {}).get("emissiveStrength", 1.0))
     emission = [strength * float(c) for c in mat.get("emissiveFactor", [0, 0, 0])]
+    transmission = float(ext.get("KHR_materials_transmission", {}).get("transmissionFactor", 0.0))
+    if "transmissionTexture" in ext.get("KHR_materials_transmission", {}):
+        print(f"mitsuba_export.py: material {index}: transmissionTexture not exported "
+              "(factor only)", file=sys.stderr)
+    # glTF: thin-walled unless KHR_materials_volume gives a thickness > 0 (tessera's rule).
+    volume = None
+    vol = ext.get("KHR_materials_volume")
+    if vol is not None and float(vol.get("thicknessFactor", 0.0)) > 0.0:
+        colour = [float(c) for c in vol.get("attenuationColor", [1, 1, 1])]
+        distance = float(vol.get("attenuationDistance", math.inf))
+        # tessera: sigma = -ln(attenuationColor) / attenuationDistance (0 at infinite distance)
+        sigma = [0.0 if not math.isfinite(distance) or c >= 1.0 else
+                 -math.log(max(c, 1e-30)) / distance for c in colour]
+        volume = {"sigma": sigma}
+    texture = None
+    if "baseColorTexture" in pbr:
+        texture = int(pbr["baseColorTexture"]["index"])
     return {"base": [float(c) for c in pbr.get("baseColorFactor", [1, 1, 1, 1])[:3]],
             "matte": metallic == 0.0 and (specular == 0.0 or ior == 1.0),
             "metallic": metallic, "roughness": roughness,
-            "double_sided": bool(mat.get("doubleSided", False)), "emission": emission}
+            "double_sided": bool(mat.get("doubleSided", False)), "emission": emission,
+            "transmission": min(max(transmission, 0.0), 1.0), "ior": ior, "volume": volume,
+            "texture": texture}
 
 
-def bsdf_xml(p):
-    rgb = ", ".join(f"{c:.6g}" for c in p["base"])
-    if p["matte"]:
-        inner = f'<bsdf type="diffuse"><rgb name="reflectance" value="{rgb}"/></bsdf>'
+def export_texture(doc, buffers, gltf_path, texture, out_dir, tex_dir, cache):
+    """Writes the image of glTF texture `texture` beside the XML; returns its relative path."""
+    if texture in cache:
+        return cache[texture]
+    tex = doc["textures"][texture]
+    image = doc["images"][tex["source"]]
+    mime = image.get("mimeType", "")
+    if "uri" in image and image["uri"].startswith("data:"):
+        header, payload = image["uri"].split(",", 1)
+        data, mime = base64.b64decode(payload), header[5:].split(";")[0]
+    elif "uri" in image:
+        from urllib.parse import unquote
+        with open(os.path.join(os.path.dirname(os.path.abspath(gltf_path)),
+                               unquote(image["uri"])), "rb") as f:
+            data = f.read()
+        mime = mime or ("image/png" if image["uri"].lower().endswith(".png") else "image/jpeg")
     else:
-        inner = (f'<bsdf type="principled"><rgb name="base_color" value="{rgb}"/>'
+        view = doc["bufferViews"][image["bufferView"]]
+        start = view.get("byteOffset", 0)
+        data = bytes(buffers[view["buffer"]][start:start + view["byteLength"]])
+    suffix = ".png" if mime == "image/png" else ".jpg"
+    path = os.path.join(tex_dir, f"texture{texture:03d}{suffix}")
+    with open(path, "wb") as f:
+        f.write(data)
+    sampler = doc.get("samplers", [{}])[tex["sampler"]] if "sampler" in tex else {}
+    wrap = {33071: "clamp", 33648: "mirror", 10497: "repeat"}.get(sampler.get("wrapS", 10497),
+                                                                   "repeat")
+    cache[texture] = (os.path.relpath(path, out_dir), wrap)
+    return cache[texture]
+
+
+def colour_xml(name, p, tex):
+    """An rgb value, or the base colour texture (glTF: sRGB; Mitsuba decodes 8-bit PNG/JPEG as
+    sRGB too). The factor is not multiplied in when there is a texture (Mitsuba's bitmap has no
+    scale for colours): the exporter says so."""
+    if tex is None:
+        return f'<rgb name="{name}" value="{", ".join(f"{c:.6g}" for c in p["base"])}"/>'
+    rel, wrap = tex
+    return (f'<texture type="bitmap" name="{name}"><string name="filename" value="{rel}"/>'
+            f'<string name="filter_type" value="bilinear"/>'
+            f'<string name="wrap_mode" value="{wrap}"/></texture>')
+
+
+def opaque_bsdf_xml(p, tex):
+    if p["matte"]:
+        inner = f'<bsdf type="diffuse">{colour_xml("reflectance", p, tex)}</bsdf>'
+    else:
+        inner = (f'<bsdf type="principled">{colour_xml("base_color", p, tex)}'
                  f'<float name="metallic" value="{p["metallic"]:.6g}"/>'
                  f'<float name="roughness" value="{max(p["roughness"], 1e-3):.6g}"/></bsdf>')
     if p["double_sided"]:
         return f'<bsdf type="twosided">{inner}</bsdf>'
     return inner
+
+
+def dielectric_bsdf_xml(p):
+    """tessera's dielectric interface (bsdf.h): GGX of alpha = max(roughness^2, 1e-3), exact
+    Fresnel at the IOR against a vacuum (ext_ior 1: Mitsuba's default is air, 1.000277),
+    transmission tinted by the base colour. Refracting (a volume): `roughdielectric`.
+    Thin-walled: tessera's (and glTF's) thin sheet transmits along the reflected direction
+    mirrored through the surface, with a single interface's Fresnel; Mitsuba has no such
+    plugin (its `thindielectric` is smooth and sums the slab's inner reflections), so the
+    exporter writes `gltf_thin_dielectric`, the same formula as a Python plugin
+    (scripts/mitsuba_gltf.py, registered by the scripts that load these scenes)."""
+    alpha = max(p["roughness"] ** 2, 1e-3)
+    tint = ", ".join(f"{c:.6g}" for c in p["base"])
+    if p["volume"] is None:
+        return (f'<bsdf type="gltf_thin_dielectric"><float name="alpha" value="{alpha:.6g}"/>'
+                f'<float name="eta" value="{p["ior"]:.6g}"/>'
+                f'<rgb name="tint" value="{tint}"/></bsdf>')
+    return (f'<bsdf type="roughdielectric"><string name="distribution" value="ggx"/>'
+            f'<float name="alpha" value="{alpha:.6g}"/>'
+            f'<float name="int_ior" value="{p["ior"]:.6g}"/><float name="ext_ior" value="1"/>'
+            f'<rgb name="specular_transmittance" value="{tint}"/></bsdf>')
+
+
+def bsdf_xml(p, tex=None):
+    # tessera: f = (1 - tw) f_opaque + tw f_dielectric, tw = (1 - metallic) transmission.
+    tw = (1.0 - min(max(p["metallic"], 0.0), 1.0)) * p.get("transmission", 0.0)
+    if tw <= 0.0:
+        return opaque_bsdf_xml(p, tex)
+    if tw >= 1.0:
+        return dielectric_bsdf_xml(p)
+    q = dict(p, metallic=min(1.0, p["metallic"] / (1.0 - tw)))
+    return (f'<bsdf type="blendbsdf"><float name="weight" value="{tw:.6g}"/>'
+            f'{opaque_bsdf_xml(q, tex)}{dielectric_bsdf_xml(p)}</bsdf>')
 
 
 def default_camera(lo, hi, aspect):
@@ -223,7 +322,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
     out_dir = os.path.dirname(os.path.abspath(out_xml))
     mesh_dir = os.path.join(out_dir, os.path.splitext(os.path.basename(out_xml))[0] + "-meshes")
     os.makedirs(mesh_dir, exist_ok=True)
-    shapes, camera = [], None
+    shapes, camera, media, textures = [], None, {}, {}
     lo, hi = np.full(3, np.inf), np.full(3, -np.inf)
     triangles = emitters = 0
     for node, world in traverse(doc):
@@ -251,8 +350,27 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
                 continue
             lo, hi = np.minimum(lo, pos.min(axis=0)), np.maximum(hi, pos.max(axis=0))
             ply = os.path.join(mesh_dir, f"shape{len(shapes):05d}.ply")
-            write_ply(ply, pos, nrm, faces.astype(np.int32))
             p = material_params(doc, prim.get("material"))
+            tex, uvs = None, None
+            if p["texture"] is not None and "TEXCOORD_0" in prim["attributes"]:
+                tex = export_texture(doc, buffers, gltf_path, p["texture"], out_dir, mesh_dir,
+                                     textures)
+                uvs = read_accessor(doc, buffers, prim["attributes"]["TEXCOORD_0"])
+                uvs = uvs.astype(np.float64)
+                if max(p["base"]) != 1.0 or min(p["base"]) != 1.0:
+                    print(f"mitsuba_export.py: material {prim.get('material')}: base colour "
+                          "factor times a texture: only the texture is exported", file=sys.stderr)
+            write_ply(ply, pos, nrm, faces.astype(np.int32), uvs)
+            interior = ""
+            if p["volume"] is not None and p["transmission"] > 0.0:
+                # Beer-Lambert inside: a purely absorbing homogeneous medium (volpath).
+                key = prim.get("material")
+                if key not in media:
+                    sig = ", ".join(f"{c:.9g}" for c in p["volume"]["sigma"])
+                    media[key] = (f'  <medium type="homogeneous" id="medium{key}">'
+                                  f'<rgb name="sigma_t" value="{sig}"/>'
+                                  f'<rgb name="albedo" value="0, 0, 0"/></medium>')
+                interior = f'<ref name="interior" id="medium{key}"/>'
             emitter = ""
             if max(p["emission"]) > 0:
                 rgb = ", ".join(f"{c:.6g}" for c in p["emission"])
@@ -262,7 +380,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
             face_normals = "false" if nrm is not None else "true"
             shapes.append(f'  <shape type="ply"><string name="filename" value="{rel}"/>'
                           f'<boolean name="face_normals" value="{face_normals}"/>'
-                          f'{bsdf_xml(p)}{emitter}</shape>')
+                          f'{bsdf_xml(p, tex)}{interior}{emitter}</shape>')
             triangles += len(faces)
             if emitter and p["double_sided"]:
                 # tessera lets a double-sided emissive material emit from both sides; Mitsuba's
@@ -298,7 +416,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
     vec = lambda v: ", ".join(f"{c:.9g}" for c in v)  # noqa: E731
     xml = f"""<scene version="3.0.0">
   <!-- exported from {os.path.basename(gltf_path)} by scripts/mitsuba_export.py -->
-  <integrator type="path">
+  <integrator type="{"volpath" if media else "path"}">
     <integer name="max_depth" value="{max_depth + 1}"/>
     <integer name="rr_depth" value="{rr_depth}"/>
   </integrator>
@@ -313,13 +431,14 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
       <rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>
     </film>
   </sensor>
-{chr(10).join(shapes)}
+{chr(10).join(list(media.values()) + shapes)}
 </scene>
 """
     with open(out_xml, "w") as f:
         f.write(xml)
     return {"shapes": len(shapes), "triangles": triangles, "emitters": emitters,
-            "camera": "glTF" if camera is not None else "tessera default"}
+            "camera": "glTF" if camera is not None else "tessera default",
+            "media": len(media)}
 
 
 def main():
