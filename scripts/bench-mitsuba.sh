@@ -118,6 +118,9 @@ import drjit as dr
 xml, variant, threads, runs, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
 mi.set_variant(variant)
 dr.set_thread_count(threads)
+sys.path.insert(0, "scripts")
+import mitsuba_gltf  # the glTF plugins the export may use (thin-walled glass)
+mitsuba_gltf.register()
 scene = mi.load_file(xml)
 times, cpus = [], []
 for i in range(runs + 1):

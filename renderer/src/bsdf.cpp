@@ -416,4 +416,17 @@ bool Bsdf::Sample(const glm::vec3& wo, float uLobe, glm::vec2 u, BsdfSample* s) 
     return true;
 }
 
+bool Bsdf::SampleInterface(const glm::vec3& wo, float uLobe, glm::vec2 u, BsdfSample* s) const {
+    if (!(trans_ > 0.0f) || wo.z == 0.0f) return false;
+    glm::vec3 wi;
+    float eta = 1.0f;
+    if (!SampleDielectric(wo, std::min(uLobe, 0.99999994f), u, &wi, &eta)) return false;
+    s->wi = wi;
+    s->pdf = PdfDielectric(wo, wi);
+    if (!(s->pdf > 0.0f)) return false;
+    s->f = trans_ * EvalDielectric(wo, wi);
+    s->eta = eta;
+    return true;
+}
+
 }  // namespace tessera::renderer

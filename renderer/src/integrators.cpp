@@ -54,11 +54,24 @@ inline glm::vec3 LightNormal(const SurfaceHit& hit, const ShadingPoint& sp) {
     return sp.bsdf.HasTransmission() ? glm::vec3(0.0f) : hit.ng;
 }
 
+// The absorption along a direction leaving a hit in a medium of absorption sigma: the same
+// medium if the direction stays on the side the ray arrived from; through a refracting
+// surface (a volume's boundary, normals out) the material's volume when entering at a front
+// face and none when leaving at a back face; through a thin-walled one, unchanged.
+glm::vec3 MediumAlong(const SceneContext& c, const SurfaceHit& hit, const ShadingPoint& sp,
+                      const glm::vec3& sigma, bool crosses) {
+    if (!crosses || sp.bsdf.ThinWalled()) return sigma;
+    return hit.frontFace ? c.materials->Attenuation(c.accel->GetTriangle(hit.triangle).material)
+                         : glm::vec3(0.0f);
+}
+
 // *lightDistance (if given) receives the distance to the light point (infinity for infinite
-// lights), for absorption along the shadow ray.
+// lights) and *crosses whether the light is on the far side of the surface, for absorption
+// along the shadow ray.
 glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const ShadingPoint& sp,
                          const glm::vec3& woL, float uLight, glm::vec2 u, float nL, float nB,
-                         RayCounts* rays, float* lightDistance = nullptr) {
+                         RayCounts* rays, float* lightDistance = nullptr,
+                         bool* crosses = nullptr) {
     LightSample ls;
     if (!c.lights->Sample(hit.p, LightNormal(hit, sp), uLight, u, &ls)) return glm::vec3(0.0f);
     glm::vec3 wiL = sp.frame.ToLocal(ls.wi);
@@ -68,6 +81,7 @@ glm::vec3 SampleOneLight(const SceneContext& c, const SurfaceHit& hit, const Sha
     if (wiL.z < 0.0f && !sp.bsdf.HasTransmission()) return glm::vec3(0.0f);
     if (lightDistance)
         *lightDistance = ls.infinite ? kInfinity : glm::length(ls.pLight - hit.p);
+    if (crosses) *crosses = wiL.z < 0.0f;
     glm::vec3 f = sp.bsdf.Eval(woL, wiL);
     if (IsBlack(f)) return glm::vec3(0.0f);
     if (!Unoccluded(*c.accel, hit, ls, rays)) return glm::vec3(0.0f);
@@ -98,15 +112,24 @@ glm::vec3 EmissionAlong(const SceneContext& c, const Ray& ray, const glm::vec3& 
     return le * PowerHeuristic(nB, bsdfPdf, nL, c.lights->PdfTriangle(from, fromN, *next, tri));
 }
 
-// Direct lighting at a hit: nL light samples and nB BSDF samples, multi-sample MIS.
+// Direct lighting at a hit: nL light samples and nB BSDF samples, multi-sample MIS. sigma:
+// the absorption of the volume the hit is in (Beer-Lambert along the light paths).
 glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const ShadingPoint& sp,
                          const glm::vec3& woL, int nL, int nB, samplers::Sampler& s,
-                         RayCounts* rays) {
+                         RayCounts* rays, const glm::vec3& sigma = glm::vec3(0.0f)) {
     glm::vec3 L(0.0f);
     for (int i = 0; i < nL; ++i) {
         float uLight = s.Get1D();
         glm::vec2 u = Get2(s);
-        L += SampleOneLight(c, hit, sp, woL, uLight, u, float(nL), float(nB), rays) / float(nL);
+        float distance = 0.0f;
+        bool crosses = false;
+        glm::vec3 ld = SampleOneLight(c, hit, sp, woL, uLight, u, float(nL), float(nB), rays,
+                                      &distance, &crosses);
+        if (!IsBlack(ld)) {
+            glm::vec3 m = MediumAlong(c, hit, sp, sigma, crosses);
+            if (!IsBlack(m)) ld *= glm::exp(-m * distance);
+        }
+        L += ld / float(nL);
     }
     for (int i = 0; i < nB; ++i) {
         float uLobe = s.Get1D();
@@ -114,12 +137,67 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
         BsdfSample bs;
         if (!sp.bsdf.Sample(woL, uLobe, u, &bs)) continue;
         glm::vec3 wi = sp.frame.FromLocal(bs.wi);
-        if (glm::dot(wi, hit.ng) <= 0.0f) continue;
+        // The geometric side must agree with the shading side (a transmitted sample goes
+        // through and may find a light behind the surface).
+        if ((glm::dot(wi, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) continue;
         bool hitSomething;
         SurfaceHit next;
         glm::vec3 le = EmissionAlong(c, SpawnRay(hit, wi), hit.p, LightNormal(hit, sp), bs.pdf,
                                      float(nB), float(nL), rays, &hitSomething, &next);
+        if (!IsBlack(le)) {
+            glm::vec3 m = MediumAlong(c, hit, sp, sigma, bs.wi.z < 0.0f);
+            if (!IsBlack(m)) le *= hitSomething ? glm::exp(-m * next.t) : glm::vec3(0.0f);
+        }
         if (!IsBlack(le)) L += bs.f * le * (std::abs(bs.wi.z) / (bs.pdf * float(nB)));
+    }
+    return L;
+}
+
+// The camera side of direct and igi at transmitting surfaces. pbrt-v3's direct-lighting
+// integrator follows perfect specular reflection and transmission up to its maximum depth, so
+// that glass shows what is behind it and in it; tessera's glass is a GGX interface of any
+// roughness, so this follows the dielectric interface (KHR_materials_transmission, refracting
+// or thin-walled) whatever its roughness: at each vertex, vertexLight(hit, sp, woL, sigma,
+// followed) adds the light the vertex reflects by the integrator's own estimate, and where
+// the BSDF transmits (and fewer than maxScatterings were followed) one sample of the
+// interface's share (Bsdf::SampleInterface; 1D + 2D sampler dimensions) continues the path
+// to the surface seen through or in it. `followed` tells vertexLight that the interface's
+// share of indirect light is this path's, not its own (igi gathers its virtual lights with
+// the opaque part only there). Light from emitters hit by the continuation is not added: the
+// vertex's direct lighting counted it, with MIS. Volumes absorb as in the path integrator.
+// Surfaces without transmission draw no extra dimension: their images are unchanged.
+template <class VertexLight>
+glm::vec3 FollowInterfaces(const SceneContext& c, SurfaceHit hit, ShadingPoint sp,
+                           glm::vec3 woL, int maxScatterings, samplers::Sampler& s,
+                           RayCounts* rays, VertexLight&& vertexLight) {
+    glm::vec3 L(0.0f), beta(1.0f), sigma(0.0f);
+    for (int k = 0;; ++k) {
+        const bool follow = k < maxScatterings && sp.bsdf.HasTransmission();
+        L += beta * vertexLight(hit, sp, woL, sigma, follow);
+        if (!follow) break;
+        float uLobe = s.Get1D();
+        glm::vec2 u = Get2(s);
+        BsdfSample bs;
+        if (!sp.bsdf.SampleInterface(woL, uLobe, u, &bs)) break;
+        glm::vec3 wi = sp.frame.FromLocal(bs.wi);
+        if ((glm::dot(wi, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) break;
+        if (bs.wi.z < 0.0f && !sp.bsdf.ThinWalled()) {
+            const Triangle& from = c.accel->GetTriangle(hit.triangle);
+            sigma = hit.frontFace ? c.materials->Attenuation(from.material) : glm::vec3(0.0f);
+        }
+        beta *= bs.f * (std::abs(bs.wi.z) / bs.pdf);
+        Ray ray = SpawnRay(hit, wi);
+        ++rays->closest;
+        if (!c.accel->Intersect(ray, kInfinity, &hit)) break;
+        if (!IsBlack(sigma)) beta *= glm::exp(-sigma * (hit.t * glm::length(ray.d)));
+        if (IsBlack(beta)) break;
+        const Triangle& tri = c.accel->GetTriangle(hit.triangle);
+        if (c.materials->IsUnlit(tri.material)) {  // not a light: no vertex counted it
+            L += beta * c.materials->UnlitColor(hit, tri);
+            break;
+        }
+        c.materials->Shade(hit, tri, &sp);
+        woL = sp.frame.ToLocal(-ray.d);
     }
     return L;
 }
@@ -179,9 +257,13 @@ class PathIntegrator final : public Integrator {
             float uLight = s.Get1D();
             glm::vec2 uL = Get2(s);
             float lightDistance = 0.0f;
+            bool crosses = false;
             glm::vec3 Ld = SampleOneLight(c, hit, sp, woL, uLight, uL, 1.0f, 1.0f, rays,
-                                          &lightDistance);
-            if (!IsBlack(sigma) && !IsBlack(Ld)) Ld *= glm::exp(-sigma * lightDistance);
+                                          &lightDistance, &crosses);
+            if (!IsBlack(Ld)) {  // absorbed in the medium the shadow ray runs through
+                glm::vec3 m = MediumAlong(c, hit, sp, sigma, crosses);
+                if (!IsBlack(m)) Ld *= glm::exp(-m * lightDistance);
+            }
             L += beta * Ld;
 
             float uLobe = s.Get1D();
@@ -238,16 +320,23 @@ class DirectIntegrator final : public Integrator {
         c.materials->Shade(hit, tri, &sp);
         FillAovs(ray, hit, sp, aovs);
         glm::vec3 woL = sp.frame.ToLocal(-ray.d);
+        // Each integrator sample (split) follows transmitting surfaces on its own.
+        auto sample = [&]() {
+            return FollowInterfaces(
+                c, hit, sp, woL, options_.maxDepth, s, rays,
+                [&](const SurfaceHit& h, const ShadingPoint& p, const glm::vec3& wo,
+                    const glm::vec3& sigma, bool) {
+                    return DirectLighting(c, h, p, wo, options_.lightSamples,
+                                          options_.bsdfSamples, s, rays, sigma);
+                });
+        };
         const int splits = options_.splits;
-        if (splits == 1)
-            return L + DirectLighting(c, hit, sp, woL, options_.lightSamples,
-                                      options_.bsdfSamples, s, rays);
+        if (splits == 1) return L + sample();
         const int d0 = s.CurrentDimension();
         glm::vec3 direct(0.0f);
         for (int j = 0; j < splits; ++j) {
             s.StartSplit(j, splits, d0, options_.splitMode);
-            direct += DirectLighting(c, hit, sp, woL, options_.lightSamples,
-                                     options_.bsdfSamples, s, rays);
+            direct += sample();
         }
         return L + direct / float(splits);
     }
@@ -330,12 +419,13 @@ class IgiIntegrator final : public Integrator {
                 if (!c.lights->SampleEmission(uLight, uPos, uDir, &ray, &n, &pError, &beta))
                     continue;
                 beta /= float(options_.igiPaths);
-                glm::vec3 throughput(1.0f);
+                glm::vec3 throughput(1.0f), sigma(0.0f);
                 if (n != glm::vec3(0.0f)) ray.o = OffsetRayOrigin(ray.o, pError, n, ray.d);
                 // Vertex k of the light path lights camera points with paths of k + 1 bounces.
                 for (int k = 1; k + 1 <= options_.maxDepth; ++k) {
                     SurfaceHit hit;
                     if (!c.accel->Intersect(ray, kInfinity, &hit)) break;
+                    if (!IsBlack(sigma)) beta *= glm::exp(-sigma * (hit.t * glm::length(ray.d)));
                     const Triangle& tri = c.accel->GetTriangle(hit.triangle);
                     Vpl v;
                     ShadingPoint sp;
@@ -347,15 +437,25 @@ class IgiIntegrator final : public Integrator {
                     v.bsdf = sp.bsdf;
                     v.wiLocal = sp.frame.ToLocal(-ray.d);
                     v.beta = beta;
-                    if (!sp.bsdf.IsBlack()) sets_[set].push_back(v);
+                    // No virtual lights on transmitting surfaces: gathered through their
+                    // near-specular interface they would be fireflies. Light paths go on
+                    // through them (caustics and light through glass reach later vertices).
+                    if (!sp.bsdf.IsBlack() && !sp.bsdf.HasTransmission()) sets_[set].push_back(v);
                     if (k + 2 > options_.maxDepth) break;
                     BsdfSample bs;
                     float uLobe = rng.NextFloat();
                     glm::vec2 u = rng.Next2D();
                     if (!sp.bsdf.Sample(v.wiLocal, uLobe, u, &bs)) break;
                     glm::vec3 wo = sp.frame.FromLocal(bs.wi);
-                    if (glm::dot(wo, hit.ng) <= 0.0f) break;
-                    glm::vec3 scatter = bs.f * (std::abs(bs.wi.z) / bs.pdf);
+                    // The geometric side must agree with the shading side (reflection stays,
+                    // transmission goes through).
+                    if ((glm::dot(wo, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) break;
+                    // Flux, not radiance, crosses a refraction unscaled: the adjoint BSDF lacks
+                    // the radiance factor 1 / eta'^2 (Veach), which bs.eta^2 undoes.
+                    glm::vec3 scatter = bs.f * (std::abs(bs.wi.z) * bs.eta * bs.eta / bs.pdf);
+                    if (bs.wi.z < 0.0f && !sp.bsdf.ThinWalled())
+                        sigma = hit.frontFace ? c.materials->Attenuation(tri.material)
+                                              : glm::vec3(0.0f);
                     beta *= scatter;
                     throughput *= scatter;
                     if (k >= 2) {
@@ -386,13 +486,34 @@ class IgiIntegrator final : public Integrator {
         c.materials->Shade(hit, tri, &sp);
         FillAovs(ray, hit, sp, aovs);
         glm::vec3 woL = sp.frame.ToLocal(-ray.d);
-        if (options_.maxDepth >= 1)
-            L += DirectLighting(c, hit, sp, woL, options_.lightSamples, options_.bsdfSamples, s,
-                                rays);
-        float uSet = s.Get1D();
-        if (sets_.empty()) return L;
-        int set = std::min(static_cast<int>(uSet * sets_.size()),
-                           static_cast<int>(sets_.size()) - 1);
+        int set = -1;  // the VPL set of this camera sample, drawn after the first direct light
+        L += FollowInterfaces(
+            c, hit, sp, woL, options_.maxDepth, s, rays,
+            [&](const SurfaceHit& h, const ShadingPoint& p, const glm::vec3& wo,
+                const glm::vec3& sigma, bool followed) {
+                glm::vec3 Lv(0.0f);
+                if (options_.maxDepth >= 1)
+                    Lv += DirectLighting(c, h, p, wo, options_.lightSamples,
+                                         options_.bsdfSamples, s, rays, sigma);
+                if (set < 0) {
+                    float uSet = s.Get1D();
+                    set = sets_.empty() ? 0
+                                        : std::min(static_cast<int>(uSet * sets_.size()),
+                                                   static_cast<int>(sets_.size()) - 1);
+                }
+                if (!sets_.empty()) Lv += Gather(h, p, wo, sigma, followed, set, rays);
+                return Lv;
+            });
+        return L;
+    }
+
+  private:
+    // Light of the virtual point lights of one set reflected at a hit towards wo. opaqueOnly:
+    // the BSDF's opaque part alone (its interface share is followed by a path of its own).
+    glm::vec3 Gather(const SurfaceHit& hit, const ShadingPoint& sp, const glm::vec3& woL,
+                     const glm::vec3& sigma, bool opaqueOnly, int set, RayCounts* rays) const {
+        const SceneContext& c = ctx_;
+        glm::vec3 L(0.0f);
         for (const Vpl& v : sets_[set]) {
             glm::vec3 d = v.p - hit.p;
             float dist2 = glm::dot(d, d);
@@ -400,7 +521,7 @@ class IgiIntegrator final : public Integrator {
             glm::vec3 wi = d / std::sqrt(dist2);
             if (glm::dot(wi, hit.ng) <= 0.0f || glm::dot(wi, v.ng) >= 0.0f) continue;
             glm::vec3 wiL = sp.frame.ToLocal(wi);
-            glm::vec3 fx = sp.bsdf.Eval(woL, wiL);
+            glm::vec3 fx = opaqueOnly ? sp.bsdf.EvalOpaquePart(woL, wiL) : sp.bsdf.Eval(woL, wiL);
             if (IsBlack(fx)) continue;
             glm::vec3 wvL = v.frame.ToLocal(-wi);
             glm::vec3 fv = v.bsdf.Eval(v.wiLocal, wvL);
@@ -412,12 +533,13 @@ class IgiIntegrator final : public Integrator {
             glm::vec3 target = OffsetRayOrigin(v.p, v.pError, v.ng, -wi);
             shadow.d = target - shadow.o;
             if (c.accel->Occluded(shadow, 1.0f - kShadowEpsilon)) continue;
-            L += v.beta * fv * fx * g;
+            glm::vec3 contribution = v.beta * fv * fx * g;
+            if (!IsBlack(sigma)) contribution *= glm::exp(-sigma * std::sqrt(dist2));
+            L += contribution;
         }
         return L;
     }
 
-  private:
     struct Vpl {
         glm::vec3 p, pError, ng;
         Frame frame;

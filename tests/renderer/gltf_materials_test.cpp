@@ -360,5 +360,102 @@ TEST(RussianRoulette, OffEqualsOnInExpectation) {
     EXPECT_NE(error.find("--rr-depth"), std::string::npos);
 }
 
+// ---- direct and igi through glass -----------------------------------------------------------
+
+Material GlassMaterial(float thickness, glm::vec3 attenuation = glm::vec3(1.0f),
+                       float distance = 0.0f) {
+    Material m;
+    m.metallicFactor = 0.0f;
+    m.roughnessFactor = 0.0f;
+    m.transmissionFactor = 1.0f;
+    m.ior = 1.5f;
+    m.thicknessFactor = thickness;
+    m.attenuationColor = attenuation;
+    m.attenuationDistance = distance;
+    return m;
+}
+
+// A wall at z = -1, seen from z = 3 through glass: none, a thin-walled sheet at z = 0, or a
+// closed slab between z = -0.3 and 0 (normals out). The wall is lit by a point light between
+// it and the glass or, emissive, glows uniformly. The light is behind the glass, so the glass itself
+// reflects nothing: what the camera sees of the wall is its radiance times the glass's
+// transmittance.
+Scene WallBehindGlass(const Material* glass, bool slab, bool emissiveWall = false) {
+    Scene s;
+    Material wall = Matte(glm::vec3(0.8f));
+    if (emissiveWall) wall.emissiveFactor = glm::vec3(1.0f);
+    int w = AddMaterial(&s, wall);
+    AddQuad(&s, {-4, -4, -1}, {4, -4, -1}, {4, 4, -1}, {-4, 4, -1}, w);
+    if (glass) {
+        int g = AddMaterial(&s, *glass);
+        const float x0 = -3, x1 = 3, y0 = -3, y1 = 3, z0 = -0.3f, z1 = 0;
+        AddQuad(&s, {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, g);  // +z
+        if (slab) {
+            AddQuad(&s, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}, g);  // -z
+            AddQuad(&s, {x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, g);  // +x
+            AddQuad(&s, {x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, g);  // -x
+            AddQuad(&s, {x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}, g);  // +y
+            AddQuad(&s, {x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, g);  // -y
+        }
+    }
+    PunctualLight p;
+    p.intensity = 2000.0f;
+    // Out of the view (23 degrees off its axis, half the field is 11.5): seen through the
+    // near-specular sheet it would be a bright spot in the image.
+    p.position = glm::vec3(0.0f, 1.5f, -0.5f);
+    if (!emissiveWall) s.lights.push_back(p);
+    s.cameras.push_back(LookDownZ(3.0f, 0.4f));
+    return s;
+}
+
+RenderOptions Integrator(const std::string& name, int maxDepth = 5) {
+    RenderOptions o;
+    o.integrator = name;
+    o.integratorOptions.maxDepth = maxDepth;
+    o.integratorOptions.igiPaths = 16;
+    o.integratorOptions.igiSets = 4;
+    return o;
+}
+
+TEST(DirectThroughGlass, DirectAndIgiSeeThroughAThinSheet) {
+    Material sheet = GlassMaterial(0.0f);  // thin-walled
+    for (const char* name : {"direct", "igi"}) {
+        Image open = RenderImage(WallBehindGlass(nullptr, false), Integrator(name),
+                                 "independent", 16, 16, 16, 1);
+        Image glass = RenderImage(WallBehindGlass(&sheet, false), Integrator(name),
+                                  "independent", 16, 16, 16, 2);
+        ASSERT_GT(open.Mean().g, 0.1) << name;
+        // A smooth sheet passes 1 - F of the light, F = 0.04 at normal incidence (the view is
+        // within 12 degrees of it); the reflected share finds nothing. Binomial noise of 4096
+        // samples: sd 0.003.
+        double t = glass.Mean().g / open.Mean().g;
+        EXPECT_GT(t, 0.945) << name;
+        EXPECT_LT(t, 0.975) << name;
+        // --max-depth 0 follows no interface: the sheet hides the wall (what direct did before).
+        Image stopped = RenderImage(WallBehindGlass(&sheet, false), Integrator(name, 0),
+                                    "independent", 16, 16, 16, 2);
+        EXPECT_LT(stopped.Mean().g / open.Mean().g, 0.01) << name;
+    }
+}
+
+TEST(DirectThroughGlass, RefractsThroughAnAbsorbingSlab) {
+    // Attenuation colour (0.5, 1, 1) at the slab's thickness: red passes half. The wall glows
+    // uniformly, so that the slab's shift of the view does not matter, and is found by the
+    // BSDF sample at the slab's back face, refracted towards it.
+    Material slab = GlassMaterial(1.0f, glm::vec3(0.5f, 1.0f, 1.0f), 0.3f);
+    Image open = RenderImage(WallBehindGlass(nullptr, true, true), Integrator("direct"),
+                             "independent", 16, 16, 16, 1);
+    Image glass = RenderImage(WallBehindGlass(&slab, true, true), Integrator("direct"),
+                              "independent", 16, 16, 16, 2);
+    ASSERT_GT(open.Mean().g, 0.5);
+    glm::dvec3 t = glass.Mean() / open.Mean();
+    // Two interfaces, (1 - F)^2 = 0.92 at normal incidence (the view is within 12 degrees of
+    // it), plus the light reflected inside (F^2 of it, with one more pass of absorption).
+    EXPECT_GT(t.g, 0.90);
+    EXPECT_LT(t.g, 0.935) << t.g;
+    EXPECT_NEAR(t.r / t.g, 0.5, 0.02) << t.r << " " << t.g;  // Beer-Lambert over the 0.3 of glass
+    EXPECT_NEAR(t.b / t.g, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace tessera::renderer

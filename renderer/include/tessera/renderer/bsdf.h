@@ -62,6 +62,15 @@ class Bsdf {
     // uLobe picks diffuse or specular, u the direction. False if no direction was produced.
     bool Sample(const glm::vec3& wo, float uLobe, glm::vec2 u, BsdfSample* s) const;
 
+    // The two parts apart, for integrators that follow the dielectric interface with a path of
+    // its own while another estimate covers the opaque layer (direct and igi, integrator.h):
+    // SampleInterface samples tw f_dielectric alone (s->f and s->pdf are that part's), and
+    // EvalOpaquePart is (1 - tw) f_opaque; Eval is their sum.
+    bool SampleInterface(const glm::vec3& wo, float uLobe, glm::vec2 u, BsdfSample* s) const;
+    glm::vec3 EvalOpaquePart(const glm::vec3& wo, const glm::vec3& wi) const {
+        return (hasSpecular_ || hasDiffuse_) ? EvalOpaque(wo, wi) : glm::vec3(0.0f);
+    }
+
     bool HasSpecular() const { return hasSpecular_; }
     bool HasTransmission() const { return trans_ > 0.0f; }
     bool ThinWalled() const { return thin_; }
