@@ -45,9 +45,10 @@ mkdir -p "$OUT/mitsuba" "$OUT/tessera" "$OUT/all/crops"
 [[ -f "$OUT/tessera/reference.exr" ]] ||
   nice -n 10 "$TOOL" render "$SCENE" --res "$RES" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" --sampler independent \
     --spp "$REF_SPP" --seed 424242 --aovs -o "$OUT/tessera/reference.exr"
-nice -n 10 "$TOOL" msecurve --scene "$SCENE" --res "$RES" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
-  --reference "$OUT/tessera/reference.exr" --samplers "$TESSERA_SAMPLERS" --spp "$SPP" \
-  --seeds "$SEEDS" -o "$OUT/tessera"
+[[ -f "$OUT/tessera/curves.csv" ]] ||
+  nice -n 10 "$TOOL" msecurve --scene "$SCENE" --res "$RES" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
+    --reference "$OUT/tessera/reference.exr" --samplers "$TESSERA_SAMPLERS" --spp "$SPP" \
+    --seeds "$SEEDS" -o "$OUT/tessera"
 
 # --- Mitsuba: export once, then every (sampler, spp, seed) in one process
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp 1 --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
@@ -77,17 +78,20 @@ for kind in ["independent", "stratified", "multijitter", "orthogonal", "ldsample
         used = scene.sensors()[0].sampler().sample_count()
         for seed in range(seeds):
             path = os.path.join(out, f"{kind}-{spp}-{seed}.exr")
-            render(scene, seed, path)
-            print(kind, spp, used, seed, path, flush=True)
+            if not os.path.exists(path):
+                render(scene, seed, path)
+            # Mitsuba writes its warnings to stdout too (without a final newline): the records
+            # are what follows RENDER.
+            print("RENDER", kind, spp, used, seed, path, flush=True)
         print(f"mitsuba {kind} {spp} spp (used {used})", file=sys.stderr)
 PY
 rows="$OUT/mitsuba/curves.csv"
 echo "sampler,spp,samples,seed,mse,relmse,time_s" > "$rows"
-while read -r kind spp used seed path; do
+grep -o 'RENDER .*' "$OUT/mitsuba/renders.txt" | while read -r _ kind spp used seed path; do
   read -r mse rel < <("$TOOL" mse "$path" "$OUT/mitsuba/reference.exr" --json |
     python3 -c 'import json,sys; d=json.load(sys.stdin); print(repr(d["mse"]), repr(d["relmse"]))')
   echo "mitsuba-$kind,$spp,$used,$seed,$mse,$rel,0" >> "$rows"
-done < "$OUT/mitsuba/renders.txt"
+done
 
 # --- both in one plot and report (each against its own reference: no common noise floor)
 { cat "$OUT/tessera/curves.csv"; tail -n +2 "$rows"; } > "$OUT/all/curves.csv"

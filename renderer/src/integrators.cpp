@@ -54,6 +54,15 @@ inline glm::vec3 LightNormal(const SurfaceHit& hit, const ShadingPoint& sp) {
     return sp.bsdf.HasTransmission() ? glm::vec3(0.0f) : hit.ng;
 }
 
+// Whether a sampled direction (world wi, local wiL) may be followed from a hit with
+// geometric normal ng (on the arrival side): a transmitting BSDF's geometric and shading sides
+// must agree (reflection stays, transmission goes through); any other BSDF reflects only.
+inline bool OnConsistentSide(const Bsdf& bsdf, const glm::vec3& wi, const glm::vec3& ng,
+                             const glm::vec3& wiL) {
+    if (!bsdf.HasTransmission()) return glm::dot(wi, ng) > 0.0f;
+    return (glm::dot(wi, ng) > 0.0f) == (wiL.z > 0.0f);
+}
+
 // The absorption along a direction leaving a hit in a medium of absorption sigma: the same
 // medium if the direction stays on the side the ray arrived from; through a refracting
 // surface (a volume's boundary, normals out) the material's volume when entering at a front
@@ -137,9 +146,7 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
         BsdfSample bs;
         if (!sp.bsdf.Sample(woL, uLobe, u, &bs)) continue;
         glm::vec3 wi = sp.frame.FromLocal(bs.wi);
-        // The geometric side must agree with the shading side (a transmitted sample goes
-        // through and may find a light behind the surface).
-        if ((glm::dot(wi, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) continue;
+        if (!OnConsistentSide(sp.bsdf, wi, hit.ng, bs.wi)) continue;
         bool hitSomething;
         SurfaceHit next;
         glm::vec3 le = EmissionAlong(c, SpawnRay(hit, wi), hit.p, LightNormal(hit, sp), bs.pdf,
@@ -158,7 +165,9 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
 // that glass shows what is behind it and in it; tessera's glass is a GGX interface of any
 // roughness, so this follows the dielectric interface (KHR_materials_transmission, refracting
 // or thin-walled) whatever its roughness: at each vertex, vertexLight(hit, sp, woL, sigma,
-// followed) adds the light the vertex reflects by the integrator's own estimate, and where
+// followed, &acc) adds to acc the light the vertex reflects by the integrator's own estimate
+// (at the first vertex acc is L, which holds what the caller found there: the sums are those
+// of the integrators before they followed glass, bit for bit), and where
 // the BSDF transmits (and fewer than maxScatterings were followed) one sample of the
 // interface's share (Bsdf::SampleInterface; 1D + 2D sampler dimensions) continues the path
 // to the surface seen through or in it. `followed` tells vertexLight that the interface's
@@ -169,18 +178,24 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
 template <class VertexLight>
 glm::vec3 FollowInterfaces(const SceneContext& c, SurfaceHit hit, ShadingPoint sp,
                            glm::vec3 woL, int maxScatterings, samplers::Sampler& s,
-                           RayCounts* rays, VertexLight&& vertexLight) {
-    glm::vec3 L(0.0f), beta(1.0f), sigma(0.0f);
+                           RayCounts* rays, glm::vec3 L, VertexLight&& vertexLight) {
+    glm::vec3 beta(1.0f), sigma(0.0f);
     for (int k = 0;; ++k) {
         const bool follow = k < maxScatterings && sp.bsdf.HasTransmission();
-        L += beta * vertexLight(hit, sp, woL, sigma, follow);
+        if (k == 0) {
+            vertexLight(hit, sp, woL, sigma, follow, &L);
+        } else {
+            glm::vec3 Lv(0.0f);
+            vertexLight(hit, sp, woL, sigma, follow, &Lv);
+            L += beta * Lv;
+        }
         if (!follow) break;
         float uLobe = s.Get1D();
         glm::vec2 u = Get2(s);
         BsdfSample bs;
         if (!sp.bsdf.SampleInterface(woL, uLobe, u, &bs)) break;
         glm::vec3 wi = sp.frame.FromLocal(bs.wi);
-        if ((glm::dot(wi, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) break;
+        if (!OnConsistentSide(sp.bsdf, wi, hit.ng, bs.wi)) break;
         if (bs.wi.z < 0.0f && !sp.bsdf.ThinWalled()) {
             const Triangle& from = c.accel->GetTriangle(hit.triangle);
             sigma = hit.frontFace ? c.materials->Attenuation(from.material) : glm::vec3(0.0f);
@@ -321,22 +336,22 @@ class DirectIntegrator final : public Integrator {
         FillAovs(ray, hit, sp, aovs);
         glm::vec3 woL = sp.frame.ToLocal(-ray.d);
         // Each integrator sample (split) follows transmitting surfaces on its own.
-        auto sample = [&]() {
+        auto sample = [&](const glm::vec3& L0) {
             return FollowInterfaces(
-                c, hit, sp, woL, options_.maxDepth, s, rays,
+                c, hit, sp, woL, options_.maxDepth, s, rays, L0,
                 [&](const SurfaceHit& h, const ShadingPoint& p, const glm::vec3& wo,
-                    const glm::vec3& sigma, bool) {
-                    return DirectLighting(c, h, p, wo, options_.lightSamples,
-                                          options_.bsdfSamples, s, rays, sigma);
+                    const glm::vec3& sigma, bool, glm::vec3* acc) {
+                    *acc += DirectLighting(c, h, p, wo, options_.lightSamples,
+                                           options_.bsdfSamples, s, rays, sigma);
                 });
         };
         const int splits = options_.splits;
-        if (splits == 1) return L + sample();
+        if (splits == 1) return sample(L);
         const int d0 = s.CurrentDimension();
         glm::vec3 direct(0.0f);
         for (int j = 0; j < splits; ++j) {
             s.StartSplit(j, splits, d0, options_.splitMode);
-            direct += sample();
+            direct += sample(glm::vec3(0.0f));
         }
         return L + direct / float(splits);
     }
@@ -447,9 +462,7 @@ class IgiIntegrator final : public Integrator {
                     glm::vec2 u = rng.Next2D();
                     if (!sp.bsdf.Sample(v.wiLocal, uLobe, u, &bs)) break;
                     glm::vec3 wo = sp.frame.FromLocal(bs.wi);
-                    // The geometric side must agree with the shading side (reflection stays,
-                    // transmission goes through).
-                    if ((glm::dot(wo, hit.ng) > 0.0f) != (bs.wi.z > 0.0f)) break;
+                    if (!OnConsistentSide(sp.bsdf, wo, hit.ng, bs.wi)) break;
                     // Flux, not radiance, crosses a refraction unscaled: the adjoint BSDF lacks
                     // the radiance factor 1 / eta'^2 (Veach), which bs.eta^2 undoes.
                     glm::vec3 scatter = bs.f * (std::abs(bs.wi.z) * bs.eta * bs.eta / bs.pdf);
@@ -487,33 +500,31 @@ class IgiIntegrator final : public Integrator {
         FillAovs(ray, hit, sp, aovs);
         glm::vec3 woL = sp.frame.ToLocal(-ray.d);
         int set = -1;  // the VPL set of this camera sample, drawn after the first direct light
-        L += FollowInterfaces(
-            c, hit, sp, woL, options_.maxDepth, s, rays,
+        return FollowInterfaces(
+            c, hit, sp, woL, options_.maxDepth, s, rays, L,
             [&](const SurfaceHit& h, const ShadingPoint& p, const glm::vec3& wo,
-                const glm::vec3& sigma, bool followed) {
-                glm::vec3 Lv(0.0f);
+                const glm::vec3& sigma, bool followed, glm::vec3* acc) {
                 if (options_.maxDepth >= 1)
-                    Lv += DirectLighting(c, h, p, wo, options_.lightSamples,
-                                         options_.bsdfSamples, s, rays, sigma);
+                    *acc += DirectLighting(c, h, p, wo, options_.lightSamples,
+                                           options_.bsdfSamples, s, rays, sigma);
                 if (set < 0) {
                     float uSet = s.Get1D();
                     set = sets_.empty() ? 0
                                         : std::min(static_cast<int>(uSet * sets_.size()),
                                                    static_cast<int>(sets_.size()) - 1);
                 }
-                if (!sets_.empty()) Lv += Gather(h, p, wo, sigma, followed, set, rays);
-                return Lv;
+                if (!sets_.empty()) Gather(h, p, wo, sigma, followed, set, rays, acc);
             });
-        return L;
     }
 
   private:
     // Light of the virtual point lights of one set reflected at a hit towards wo. opaqueOnly:
     // the BSDF's opaque part alone (its interface share is followed by a path of its own).
-    glm::vec3 Gather(const SurfaceHit& hit, const ShadingPoint& sp, const glm::vec3& woL,
-                     const glm::vec3& sigma, bool opaqueOnly, int set, RayCounts* rays) const {
+    // Adds to *L, one light at a time.
+    void Gather(const SurfaceHit& hit, const ShadingPoint& sp, const glm::vec3& woL,
+                const glm::vec3& sigma, bool opaqueOnly, int set, RayCounts* rays,
+                glm::vec3* L) const {
         const SceneContext& c = ctx_;
-        glm::vec3 L(0.0f);
         for (const Vpl& v : sets_[set]) {
             glm::vec3 d = v.p - hit.p;
             float dist2 = glm::dot(d, d);
@@ -535,9 +546,8 @@ class IgiIntegrator final : public Integrator {
             if (c.accel->Occluded(shadow, 1.0f - kShadowEpsilon)) continue;
             glm::vec3 contribution = v.beta * fv * fx * g;
             if (!IsBlack(sigma)) contribution *= glm::exp(-sigma * std::sqrt(dist2));
-            L += contribution;
+            *L += contribution;
         }
-        return L;
     }
 
     struct Vpl {
