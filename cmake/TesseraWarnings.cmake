@@ -1,6 +1,8 @@
 # Warnings for the project's own targets (not for third-party headers, which are SYSTEM).
 function(tessera_set_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow=local
+  # -Wshadow=local is GCC's (clang builds the fuzz targets).
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic
+                                           $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local>
                                            -Wno-unused-parameter)
 endfunction()
 

@@ -1,23 +1,36 @@
 #!/usr/bin/env bash
-# The README's test command and CI (.ci/run): installs what is missing, then
-#   1. release build and every test (ctest, in parallel),
-#   2. a second build with ASan + UBSan (build-asan/, no benchmarks) and every test under it,
-#      LeakSanitizer with tests/fuzz/lsan.supp for every test,
-#   3. the fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded run.
-# TESSERA_CI_STAGES selects stages (default "release"; "release asan fuzz" runs all three);
-# TESSERA_FUZZ_SECONDS the bounded run of fuzz_gltf (default 60; the packing and point-set
-# readers get a third each). Each stage prints its wall time. The sanitizer and fuzz stages are
-# not in the default yet: the whole suite has not been run under ASan/UBSan since the tile-set,
-# tiled-sampler, texture and Python work landed (docs/errors.md).
+# The README's test command and CI (.ci/run): installs what is missing, then three stages:
+#   release  release build and every test (ctest -j), then the embeddable-only configuration;
+#   asan     a second build with ASan + UBSan (build-asan/, -O1, no benchmarks) and every test
+#            under it, LeakSanitizer with tests/fuzz/lsan.supp for every test process;
+#   fuzz     the four fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded
+#            run of TESSERA_FUZZ_SECONDS (default 60) wall time in total, on both cores.
+# TESSERA_CI_STAGES selects stages (default "release asan fuzz"). Each stage prints its wall
+# time and its CPU time (user + sys of everything it ran); docs/errors.md has the measured ones.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-stages=${TESSERA_CI_STAGES:-release}
+stages=${TESSERA_CI_STAGES:-release asan fuzz}
 fuzz_seconds=${TESSERA_FUZZ_SECONDS:-60}
 has_stage() { [[ " $stages " == *" $1 "* ]]; }
-stage_start=0
-begin() { stage_start=$SECONDS; echo "== test.sh: $1"; }
-end() { echo "== test.sh: $1 done in $((SECONDS - stage_start)) s"; }
+
+# CPU seconds of the finished children of this shell: bash's `times` (second line), run in
+# this shell, not in $(...) or a pipe, whose subshell would report its own children.
+timing=$(mktemp)
+trap 'rm -f "$timing"' EXIT
+cpu=0
+read_cpu() {
+  times >"$timing"
+  cpu=$(awk 'NR == 2 { split($1, u, "m"); split($2, s, "m");
+                       printf "%d", u[1] * 60 + u[2] + s[1] * 60 + s[2] }' "$timing")
+}
+stage_wall=0
+stage_cpu=0
+begin() { read_cpu; stage_wall=$SECONDS; stage_cpu=$cpu; echo "== test.sh: $1"; }
+end() {
+  read_cpu
+  echo "== test.sh: $1 done in $((SECONDS - stage_wall)) s wall, $((cpu - stage_cpu)) s CPU"
+}
 
 bash scripts/setup-debian.sh
 
@@ -38,38 +51,52 @@ if has_stage asan; then
         -DTESSERA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
   # Every test process (and the tessera command the CLI tests start) inherits these.
+  # samplers_embed_install is left out: it builds and installs its own release configuration,
+  # the same as in the release stage, without sanitizers.
   LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
   ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
+          -E '^samplers_embed_install$'
   end "asan"
 fi
 
 if has_stage fuzz; then
   begin "fuzz targets"
   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ \
-        -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTESSERA_BUILD_FUZZERS=ON \
+        -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+        -DTESSERA_BUILD_FUZZERS=ON \
         -DTESSERA_BUILD_POINTSETS=OFF -DTESSERA_BUILD_BENCHMARKS=OFF >/dev/null
-  cmake --build build-fuzz -j "$jobs" --target fuzz_gltf fuzz_gltf_seeds fuzz_packing fuzz_pointset
+  fuzzers="gltf packing pointset tileset"
+  cmake --build build-fuzz -j "$jobs" --target fuzz_gltf_seeds $(printf 'fuzz_%s ' $fuzzers)
+  # Regression: every seed once (one ctest per target).
   ctest --test-dir build-fuzz --output-on-failure -R '^fuzz_'
-  # Bounded runs on fresh corpora (the seeds are read, new inputs go to a scratch folder).
+  # Bounded runs on fresh corpora (the seeds are read, new inputs go to a scratch folder):
+  # fuzz_gltf on one core for the whole time, the three small readers in turn on the other.
   export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp"
   export ASAN_OPTIONS="fast_unwind_on_malloc=0"
   scratch=$(mktemp -d)
-  trap 'rm -rf "$scratch"' EXIT
-  mkdir -p "$scratch"/{gltf,packing,pointset}
+  trap 'rm -rf "$scratch" "$timing"' EXIT
   f=build-fuzz/tests/fuzz
-  "$f/fuzz_gltf" -max_total_time="$fuzz_seconds" -rss_limit_mb=2048 -print_final_stats=1 \
-      -dict=tests/fuzz/gltf.dict "$scratch/gltf" "$f/seeds" 2>"$scratch/gltf.log" &
+  fuzz() {  # fuzz NAME SECONDS DICTIONARY|"" SEED-FOLDERS...
+    local name=$1 seconds=$2 dict=${3:+-dict=$3}
+    shift 3
+    mkdir -p "$scratch/$name"
+    "$f/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 $dict \
+        "$scratch/$name" "$@" 2>"$scratch/$name.log" ||
+      { tail -50 "$scratch/$name.log"; echo "fuzz_$name: FAILED (input above)"; return 1; }
+  }
+  fuzz gltf "$fuzz_seconds" tests/fuzz/gltf.dict "$f/seeds" &
   gltf_pid=$!
   third=$(( (fuzz_seconds + 2) / 3 ))
-  "$f/fuzz_packing" -max_total_time="$third" -rss_limit_mb=2048 -print_final_stats=1 \
-      "$scratch/packing" data/packings tests/fuzz/packing_seeds 2>"$scratch/packing.log" &&
-  "$f/fuzz_pointset" -max_total_time="$third" -rss_limit_mb=2048 -print_final_stats=1 \
-      "$scratch/pointset" tests/fuzz/pointset_seeds 2>"$scratch/pointset.log" || {
-    tail -50 "$scratch"/packing.log "$scratch"/pointset.log; exit 1; }
-  wait "$gltf_pid" || { tail -50 "$scratch/gltf.log"; exit 1; }
-  for t in gltf packing pointset; do
+  small_ok=1
+  fuzz packing "$third" "" data/packings tests/fuzz/packing_seeds &&
+  fuzz pointset "$third" "" tests/fuzz/pointset_seeds &&
+  fuzz tileset "$third" tests/fuzz/tileset.dict data/tilesets || small_ok=0
+  gltf_ok=1
+  wait "$gltf_pid" || gltf_ok=0
+  [ "$small_ok" = 1 ] && [ "$gltf_ok" = 1 ] || exit 1
+  for t in $fuzzers; do
     echo "fuzz_$t: $(grep -h 'stat::number_of_executed_units' "$scratch/$t.log" | awk '{print $2}') runs, no failure"
   done
   end "fuzz"

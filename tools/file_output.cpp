@@ -89,6 +89,14 @@ std::string OutputFiles::Stage(const std::string& path) {
 }
 
 void OutputFiles::Commit() {
+    // A rename can still fail after this, but not because a temporary or its folder vanished
+    // after it was written (the folder removed during a long render): none is renamed then.
+    for (const auto& [tmp, path] : staged_) {
+        std::error_code ec;
+        if (!fs::is_regular_file(tmp, ec))
+            throw CommandError(path + ": cannot write: " +
+                               (ec ? ec.message() : std::string("temporary file vanished")));
+    }
     while (!staged_.empty()) {
         auto [tmp, path] = staged_.front();
         if (std::rename(tmp.c_str(), path.c_str()) != 0)

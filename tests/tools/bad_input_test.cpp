@@ -5,9 +5,13 @@
 // commands added later are covered without editing this table.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -15,7 +19,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
+
+extern char** environ;
 
 namespace fs = std::filesystem;
 
@@ -357,6 +364,92 @@ TEST_F(BadInput, TilingAndSamplers) {
                        "--panel");
     ExpectOneLineError({"points", "table", "--sets", "100000000", "--methods", "random"}, "--sets");
     ExpectOneLineError({"points", "gen", "-n", "100000000", "-o", "out/g.txt"}, "--max-memory");
+}
+
+// Item 11 of issue 14, end to end: `-o d1/a.exr d2/b.png` and d2 removed during the render
+// (after the outputs were checked, before any is written). The command must fail naming
+// d2/b.png, and d1/a.exr must not appear. The moment is made exact, not timed: stderr is a
+// pipe filled to capacity beforehand, so the command blocks in its first stderr write, the
+// progress line's "done in" (printed when rendering ends, before the outputs are written),
+// and d2 is removed while it waits there.
+bool BlockedInStderrWrite(pid_t pid) {
+    const std::string prefix = std::to_string(SYS_write) + " 0x2 ";
+    std::error_code ec;
+    for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task", ec)) {
+        std::string line = ReadAll(task.path() / "syscall");
+        if (line.rfind(prefix, 0) == 0) return true;
+    }
+    return false;
+}
+
+TEST_F(BadInput, SeveralOutputsAllOrNothingWhenADirectoryVanishes) {
+    const fs::path d1 = Dir() / "out" / "d1", d2 = Dir() / "out" / "d2";
+    fs::create_directories(d1);
+    fs::create_directories(d2);
+    int pipeFds[2];
+    ASSERT_EQ(pipe(pipeFds), 0);
+    fcntl(pipeFds[1], F_SETPIPE_SZ, 4096);
+    ASSERT_EQ(fcntl(pipeFds[1], F_SETFL, O_NONBLOCK), 0);
+    const std::string page(4096, 'x');
+    size_t filler = 0;
+    for (ssize_t n; (n = write(pipeFds[1], page.data(), page.size())) > 0;) filler += size_t(n);
+    for (; write(pipeFds[1], "x", 1) == 1;) ++filler;
+    ASSERT_GT(filler, 0u);
+    ASSERT_EQ(fcntl(pipeFds[1], F_SETFL, 0), 0);  // the command's writes block
+
+    const std::string tool = Tool(), scene = (Dir() / kScene).string();
+    const std::string a = (d1 / "a.exr").string(), b = (d2 / "b.png").string();
+    std::vector<std::string> args = {tool, "render", scene, "--res", "8x8", "--spp", "1",
+                                     "--threads", "1", "-o", a, b};
+    std::vector<char*> argv;
+    for (std::string& s : args) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, pipeFds[1], 2);
+    posix_spawn_file_actions_addclose(&actions, pipeFds[0]);
+    pid_t pid = -1;
+    int spawned = posix_spawn(&pid, tool.c_str(), &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(pipeFds[1]);
+    ASSERT_EQ(spawned, 0) << tool;
+
+    // Wait until the command is blocked writing to stderr (it may take long under ASan).
+    int raw = 0;
+    bool exited = false, blocked = false;
+    for (int i = 0; i < 60000 && !blocked; ++i) {
+        if (waitpid(pid, &raw, WNOHANG) == pid) {
+            exited = true;
+            break;
+        }
+        blocked = BlockedInStderrWrite(pid);
+        if (!blocked) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (blocked) fs::remove_all(d2);
+    // Drain the pipe (the filler, then the command's own lines) until the command ends.
+    std::string err;
+    char buf[4096];
+    for (ssize_t n; (n = read(pipeFds[0], buf, sizeof buf)) > 0;) err.append(buf, size_t(n));
+    close(pipeFds[0]);
+    if (!exited) {
+        ASSERT_EQ(waitpid(pid, &raw, 0), pid);
+    }
+    ASSERT_TRUE(blocked) << "the command never wrote to stderr: " << err.substr(filler);
+    err = err.substr(filler);
+
+    ASSERT_TRUE(WIFEXITED(raw)) << err;
+    EXPECT_EQ(WEXITSTATUS(raw), 1) << err;
+    // Its last line is the error, naming the output that could not be written.
+    ASSERT_FALSE(err.empty());
+    size_t last = err.rfind('\n', err.size() - 2);
+    std::string line = err.substr(last == std::string::npos ? 0 : last + 1);
+    EXPECT_EQ(line.rfind("tessera: ", 0), 0u) << err;
+    EXPECT_NE(line.find("b.png: cannot write"), std::string::npos) << err;
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(d1)) left.push_back(e.path().filename());
+    EXPECT_TRUE(left.empty()) << "left in d1: " << left.front();
+    fs::remove_all(d1);
 }
 
 // Every leaf command, found from the help text: an unknown flag and a non-numeric --seed
