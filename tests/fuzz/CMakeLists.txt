@@ -18,7 +18,8 @@ set(TESSERA_FUZZ_FLAGS -g -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
 
 set(_renderer ${PROJECT_SOURCE_DIR}/renderer)
 add_executable(fuzz_gltf fuzz_gltf.cpp tinygltf_impl.cpp
-  ${_renderer}/src/gltf_loader.cpp ${_renderer}/src/texture.cpp ${_renderer}/src/tangents.cpp)
+  ${_renderer}/src/gltf_loader.cpp ${_renderer}/src/corner_tiling_extension.cpp
+  ${_renderer}/src/texture.cpp ${_renderer}/src/tangents.cpp)
 target_include_directories(fuzz_gltf PRIVATE ${_renderer}/include)
 # The same tinygltf configuration in every translation unit that includes its header.
 target_compile_definitions(fuzz_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)

@@ -68,12 +68,15 @@ def shipped(scenes_dir, out_dir):
                 doc = json.load(f)
             buffers = []
             for b in doc.get("buffers", []):
+                if b["uri"].startswith("data:"):  # embedded already (base64 after the comma)
+                    buffers.append(base64.b64decode(b["uri"].split(",", 1)[1]))
+                    continue
                 with open(os.path.join(root, b["uri"]), "rb") as f:
                     buffers.append(f.read())
             if sum(len(b) for b in buffers) > MAX_BUFFER_BYTES:
                 continue
             for image in doc.get("images", []):
-                if "uri" not in image:
+                if "uri" not in image or image["uri"].startswith("data:"):
                     continue
                 with open(os.path.join(root, image["uri"]), "rb") as f:
                     data = f.read()
