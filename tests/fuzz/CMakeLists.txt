@@ -18,14 +18,16 @@ set(TESSERA_FUZZ_FLAGS -g -fsanitize=fuzzer,address,undefined -fno-sanitize-reco
 
 set(_renderer ${PROJECT_SOURCE_DIR}/renderer)
 add_executable(fuzz_gltf fuzz_gltf.cpp tinygltf_impl.cpp
-  ${_renderer}/src/gltf_loader.cpp ${_renderer}/src/texture.cpp ${_renderer}/src/tangents.cpp)
+  ${_renderer}/src/gltf_loader.cpp ${_renderer}/src/corner_tiling_extension.cpp
+  ${_renderer}/src/texture.cpp ${_renderer}/src/tangents.cpp)
 target_include_directories(fuzz_gltf PRIVATE ${_renderer}/include)
 # The same tinygltf configuration in every translation unit that includes its header.
 target_compile_definitions(fuzz_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 target_compile_options(fuzz_gltf PRIVATE -g -fsanitize=fuzzer,address,undefined
                                          -fno-sanitize-recover=undefined)
 target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_gltf PRIVATE glm::glm OpenImageIO::OpenImageIO
+# tessera::tiling: the scene holds corner-tiling textures (scene.h includes its headers).
+target_link_libraries(fuzz_gltf PRIVATE tessera::tiling glm::glm OpenImageIO::OpenImageIO
                                         nlohmann_json::nlohmann_json TBB::tbb)
 
 # The tile-set reader (tessera::samplers, standard library only); seeds: the shipped sets.
