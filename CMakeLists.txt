@@ -60,6 +60,11 @@ add_subdirectory(samplers)
 if(TESSERA_BUILD_POINTSETS)
   add_subdirectory(samplers/pointsets)
 endif()
+# Image files (OpenImageIO), loaded on first use: the renderer, textures and tools read and
+# write images through it.
+if(TESSERA_BUILD_RENDERER OR TESSERA_BUILD_TEXTURES OR TESSERA_BUILD_TOOLS)
+  add_subdirectory(imageio)
+endif()
 if(TESSERA_BUILD_RENDERER)
   add_subdirectory(renderer)
 endif()

@@ -14,5 +14,5 @@ add_library(tessera::renderer ALIAS tessera_renderer)
 target_include_directories(tessera_renderer PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(tessera_renderer PUBLIC tessera::samplers glm::glm
-  PRIVATE embree TBB::tbb TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+  PRIVATE embree TBB::tbb TinyGLTF::TinyGLTF tessera::imageio)
 tessera_set_warnings(tessera_renderer)

@@ -6,6 +6,9 @@ function(tessera_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  if(COMMAND tessera_link_imageio)
+    tessera_link_imageio(${name} ${ARG_LIBS})
+  endif()
   target_compile_definitions(${name} PRIVATE
     TESSERA_DATA_DIR="${TESSERA_DATA_DIR}" TESSERA_SCENES_DIR="${TESSERA_SCENES_DIR}")
   if(TARGET tessera)  # CLI tests run the command

@@ -10,7 +10,7 @@ add_library(tessera_tool_support STATIC cli_parse.cpp limits.cpp messages.cpp pr
 # -iquote, not -I: tools/limits.h must not stand in for the system's <limits.h> (which
 # <climits> includes, e.g. from Boost) in anything that includes the tools' headers.
 target_compile_options(tessera_tool_support PUBLIC "-iquote${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(tessera_tool_support PUBLIC OpenImageIO::OpenImageIO CLI11::CLI11 Threads::Threads)
+target_link_libraries(tessera_tool_support PUBLIC tessera::imageio CLI11::CLI11 Threads::Threads)
 tessera_set_warnings(tessera_tool_support)
 
 set(TESSERA_TOOL_SOURCES main.cpp tiling_command.cpp packing_command.cpp samplers_command.cpp

@@ -1,11 +1,10 @@
 #include "image_error.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "commands.h"
+#include "tessera/imageio/image_io.h"
 
 namespace tessera::tools {
 
@@ -22,12 +21,12 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 ErrorImage ReadErrorImage(const std::string& path, const std::vector<std::string>& wanted) {
-    auto in = OIIO::ImageInput::open(path);
+    std::string why;
+    auto in = imageio::OpenInput(path, &why);
     if (!in) {
-        std::string why = OIIO::geterror();
         throw CommandError(path + ": cannot read image: " + (why.empty() ? "unknown" : why));
     }
-    const OIIO::ImageSpec& spec = in->spec();
+    const imageio::ImageSpec& spec = in->spec();
     ErrorImage img;
     img.fullWidth = spec.full_width;
     img.fullHeight = spec.full_height;
@@ -62,7 +61,7 @@ ErrorImage ReadErrorImage(const std::string& path, const std::vector<std::string
         index.push_back(i);
     }
     std::vector<float> all(size_t(img.width) * img.height * n);
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, all.data()))
+    if (!in->ReadImage(n, imageio::PixelType::Float, all.data()))
         throw CommandError(path + ": cannot read image: " + in->geterror());
     const size_t pixels = size_t(img.width) * img.height, k = index.size();
     img.pixels.resize(pixels * k);

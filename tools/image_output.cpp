@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <OpenImageIO/imageio.h>
+#include "tessera/imageio/image_io.h"
 
 #include "commands.h"
 #include "file_output.h"
@@ -20,18 +20,21 @@ void WriteImage(const std::string& path, int width, int height, int channels,
     if (width <= 0 || height <= 0 || size_t(width) * height * channels != pixels.size())
         throw CommandError(path + ": internal error: image size does not match its pixels");
     std::string ext = std::filesystem::path(path).extension().string();
-    auto out = OIIO::ImageOutput::create(path);
+    std::string why;
+    if (!imageio::Load(&why)) throw CommandError(path + ": cannot write: " + why);
+    auto out = imageio::CreateOutput(path, &why);
     if (!out) throw CommandError(path + ": cannot write: unknown image format '" + ext + "'");
-    OIIO::TypeDesc format = (ext == ".exr" || ext == ".hdr") ? OIIO::TypeDesc::FLOAT
-                                                             : OIIO::TypeDesc::UINT8;
-    OIIO::ImageSpec spec(width, height, channels, format);
+    imageio::OutputSpec spec;
+    spec.width = width, spec.height = height, spec.nchannels = channels;
+    spec.format = (ext == ".exr" || ext == ".hdr") ? imageio::PixelType::Float
+                                                   : imageio::PixelType::UInt8;
     OutputFiles single;
     OutputFiles& files = batch ? *batch : single;
     std::string tmp = files.Stage(path);  // keeps the extension last for OpenImageIO
     bool ok = out->open(tmp, spec) &&
-              out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+              out->WriteImage(imageio::PixelType::Float, pixels.data()) && out->close();
     if (!ok) {
-        std::string why = out->geterror();
+        why = out->geterror();
         throw CommandError(path + ": cannot write: " + OneLine(why.empty() ? "write failed" : why));
     }
     if (!batch) single.Commit();
@@ -42,20 +45,20 @@ ImageData ReadImage(const std::string& path) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw CommandError(path + ": is a directory, not an image");
-    auto in = OIIO::ImageInput::open(path);
+    std::string why;
+    auto in = imageio::OpenInput(path, &why);
     if (!in) {
-        std::string why = OIIO::geterror();
         throw CommandError(path + ": cannot read image: " + (why.empty() ? "unknown" : why));
         // (main() prints every message as one escaped line; decoders may add several.)
     }
-    const OIIO::ImageSpec& spec = in->spec();
+    const imageio::ImageSpec& spec = in->spec();
     ImageData img;
     img.width = spec.width;
     img.height = spec.height;
     img.channels = spec.nchannels;
     CheckMemory(double(img.width) * img.height * img.channels * sizeof(float), path);
     img.pixels.resize(size_t(img.width) * img.height * img.channels);
-    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
+    if (!in->ReadImage(img.channels, imageio::PixelType::Float, img.pixels.data()))
         throw CommandError(path + ": cannot read image: " + in->geterror());
     return img;
 }

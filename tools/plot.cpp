@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "tessera/imageio/image_io.h"
 
 #include "commands.h"
 #include "file_output.h"
@@ -95,38 +95,40 @@ void WritePlot(const std::string& path, const std::vector<PlotSeries>& series,
     auto px = [&](double v) { return int(std::lround(x0 + (v - xr.lo) / (xr.hi - xr.lo) * (x1 - x0))); };
     auto py = [&](double v) { return int(std::lround(y1 - (v - yr.lo) / (yr.hi - yr.lo) * (y1 - y0))); };
 
-    OIIO::ImageBuf img(OIIO::ImageSpec(W, H, 3, OIIO::TypeDesc::UINT8));
-    namespace IBA = OIIO::ImageBufAlgo;
+    std::string why;
+    std::unique_ptr<imageio::Canvas> canvas = imageio::CreateCanvas(W, H, &why);
+    if (!canvas) throw CommandError(path + ": cannot write plot: " + why);
+    imageio::Canvas& img = *canvas;
+    using Align = imageio::Canvas::Align;
     const float white[3] = {1, 1, 1}, black[3] = {0, 0, 0}, grid[3] = {0.88f, 0.88f, 0.88f};
-    IBA::fill(img, white);
+    img.Fill(white);
 
-    OIIO::ROI plotArea(x0, x1 + 1, y0, y1 + 1);
+    const imageio::Canvas::Clip plotArea{x0, x1 + 1, y0, y1 + 1};
     for (double t : AxisTicks(xr.lo, xr.hi, opt.logX)) {
         int x = px(t);
-        IBA::render_line(img, x, y0, x, y1, grid);
-        IBA::render_line(img, x, y1, x, y1 + 5, black);
-        IBA::render_text(img, x, y1 + 22, TickLabel(t, opt.logX), 13, kFont, black,
-                         IBA::TextAlignX::Center);
+        img.Line(x, y0, x, y1, grid, false, nullptr);
+        img.Line(x, y1, x, y1 + 5, black, false, nullptr);
+        img.Text(x, y1 + 22, TickLabel(t, opt.logX), 13, kFont, black, Align::Center);
     }
     for (double t : AxisTicks(yr.lo, yr.hi, opt.logY)) {
         int y = py(t);
-        IBA::render_line(img, x0, y, x1, y, grid);
-        IBA::render_line(img, x0 - 5, y, x0, y, black);
-        IBA::render_text(img, x0 - 8, y + 5, TickLabel(t, opt.logY), 13, kFont, black,
-                         IBA::TextAlignX::Right);
+        img.Line(x0, y, x1, y, grid, false, nullptr);
+        img.Line(x0 - 5, y, x0, y, black, false, nullptr);
+        img.Text(x0 - 8, y + 5, TickLabel(t, opt.logY), 13, kFont, black, Align::Right);
     }
     if (std::isfinite(opt.yReference) && std::isfinite(ty(opt.yReference))) {
         int y = py(ty(opt.yReference));
         const float ref[3] = {0.4f, 0.4f, 0.4f};
-        for (int x = x0; x < x1; x += 8) IBA::render_line(img, x, y, std::min(x + 4, x1), y, ref);
+        for (int x = x0; x < x1; x += 8)
+            img.Line(x, y, std::min(x + 4, x1), y, ref, false, nullptr);
         if (!opt.yReferenceLabel.empty())
-            IBA::render_text(img, x0 + 6, y - 4, opt.yReferenceLabel, 12, kFont, ref);
+            img.Text(x0 + 6, y - 4, opt.yReferenceLabel, 12, kFont, ref, Align::Left);
     }
-    IBA::render_box(img, x0, y0, x1, y1, black);
+    img.Box(x0, y0, x1, y1, black, false, nullptr);
 
     for (size_t k = 0; k < series.size(); ++k) {
         const PlotSeries& s = series[k];
-        OIIO::cspan<float> c(kPalette[k % 8], 3);
+        const float* c = kPalette[k % 8];
         bool havePrev = false;
         int prevX = 0, prevY = 0;
         for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -137,39 +139,37 @@ void WritePlot(const std::string& path, const std::vector<PlotSeries>& series,
             }
             int x = std::clamp(px(vx), x0, x1), y = std::clamp(py(vy), y0, y1);
             if (havePrev) {  // two pixels wide
-                IBA::render_line(img, prevX, prevY, x, y, c, true, plotArea);
-                IBA::render_line(img, prevX, prevY + 1, x, y + 1, c, true, plotArea);
+                img.Line(prevX, prevY, x, y, c, true, &plotArea);
+                img.Line(prevX, prevY + 1, x, y + 1, c, true, &plotArea);
             }
-            if (s.markers) IBA::render_box(img, x - 2, y - 2, x + 2, y + 2, c, true, plotArea);
+            if (s.markers) img.Box(x - 2, y - 2, x + 2, y + 2, c, true, &plotArea);
             if (k < errorBars.size() && i < errorBars[k].low.size() &&
                 i < errorBars[k].high.size()) {
                 // Bars may reach below a log axis's range (mean - error <= 0): clip at the edge.
                 double lo = ty(errorBars[k].low[i]), hi = ty(errorBars[k].high[i]);
                 int ya = std::isfinite(lo) ? std::clamp(py(lo), y0, y1) : y1;
                 int yb = std::isfinite(hi) ? std::clamp(py(hi), y0, y1) : y;
-                IBA::render_line(img, x, ya, x, yb, c, true, plotArea);
-                IBA::render_line(img, x - 3, ya, x + 3, ya, c, true, plotArea);
-                IBA::render_line(img, x - 3, yb, x + 3, yb, c, true, plotArea);
+                img.Line(x, ya, x, yb, c, true, &plotArea);
+                img.Line(x - 3, ya, x + 3, ya, c, true, &plotArea);
+                img.Line(x - 3, yb, x + 3, yb, c, true, &plotArea);
             }
             prevX = x, prevY = y, havePrev = true;
         }
         // Legend, top right inside the plot area.
         if (!s.label.empty()) {
             int ly = y0 + 18 + int(k) * 18;
-            IBA::render_line(img, x1 - 230, ly - 5, x1 - 205, ly - 5, c);
-            IBA::render_box(img, x1 - 230, ly - 6, x1 - 205, ly - 4, c, true);
-            IBA::render_text(img, x1 - 198, ly, s.label, 13, kFont, black);
+            img.Line(x1 - 230, ly - 5, x1 - 205, ly - 5, c, false, nullptr);
+            img.Box(x1 - 230, ly - 6, x1 - 205, ly - 4, c, true, nullptr);
+            img.Text(x1 - 198, ly, s.label, 13, kFont, black, Align::Left);
         }
     }
-    IBA::render_text(img, W / 2, 28, opt.title, 17, kFont, black, IBA::TextAlignX::Center);
-    IBA::render_text(img, (x0 + x1) / 2, H - 12, opt.xLabel, 14, kFont, black,
-                     IBA::TextAlignX::Center);
-    IBA::render_text(img, 8, y0 - 14, opt.yLabel, 14, kFont, black);
+    img.Text(W / 2, 28, opt.title, 17, kFont, black, Align::Center);
+    img.Text((x0 + x1) / 2, H - 12, opt.xLabel, 14, kFont, black, Align::Center);
+    img.Text(8, y0 - 14, opt.yLabel, 14, kFont, black, Align::Left);
 
     OutputFiles single;
     OutputFiles& files = batch ? *batch : single;
-    if (!img.write(files.Stage(path))) {
-        std::string why = img.geterror();
+    if (!img.Write(files.Stage(path), &why)) {
         throw CommandError(path + ": cannot write plot: " + (why.empty() ? "write failed" : why));
     }
     if (!batch) single.Commit();

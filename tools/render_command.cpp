@@ -25,6 +25,7 @@
 #include "messages.h"
 #include "progress.h"
 #include "render_setup.h"
+#include "tessera/imageio/image_io.h"
 #include "tessera/renderer/film.h"
 #include "tessera/renderer/integrator.h"
 #include "tessera/renderer/render.h"
@@ -58,6 +59,8 @@ void RunRender(const RenderCommandOptions& o) {
         if (!renderer::CheckImageExtension(output, &error)) throw CommandError("-o " + error);
         CheckWritable(output, "-o");
     }
+    // Image I/O is loaded when the image is written; a missing module must not wait for that.
+    if (!o.outputs.empty() && !imageio::Find(&error)) throw CommandError("-o: " + error);
     RenderSetup setup = PrepareRender(o.flags, o.aovs);
     const samplers::Point2i res = setup.resolution;
     renderer::RenderOptions& options = setup.render;

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <memory>
 
-#include <OpenImageIO/imageio.h>
+#include "tessera/imageio/image_io.h"
 
 namespace tessera::renderer {
 
@@ -23,21 +23,19 @@ std::string TempName(const std::string& path) {
 }
 
 // Writes `spec` + `pixels` (of `type`) to a temporary file and renames it over `path`.
-bool WriteAtomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                     const void* pixels, std::string* error) {
+bool WriteAtomically(const std::string& path, const imageio::OutputSpec& spec,
+                     imageio::PixelType type, const void* pixels, std::string* error) {
     auto fail = [&](const std::string& why) {
         if (error) *error = path + ": cannot write: " + why;
         return false;
     };
     // The format follows the final name.
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) {
-        std::string why = OIIO::geterror();
-        return fail(why.empty() ? "no image writer for this extension" : why);
-    }
+    std::string why;
+    auto out = imageio::CreateOutput(path, &why);
+    if (!out) return fail(why.empty() ? "no image writer for this extension" : why);
     std::string tmp = TempName(path);
-    bool ok = out->open(tmp, spec) && out->write_image(type, pixels);
-    std::string why = out->geterror();
+    bool ok = out->open(tmp, spec) && out->WriteImage(type, pixels);
+    why = out->geterror();
     ok = out->close() && ok;
     if (why.empty()) why = out->geterror();
     out.reset();
@@ -79,22 +77,26 @@ uint8_t EncodeSrgb8(float linear) {
 bool WriteExr(const std::string& path, const FloatImage& image, const ImageAttributes& attributes,
               std::string* error) {
     if (!CheckImage(path, image, 1, error)) return false;
-    OIIO::ImageSpec spec(image.width, image.height, int(image.channels.size()),
-                         OIIO::TypeDesc::FLOAT);
+    imageio::OutputSpec spec;
+    spec.width = image.width, spec.height = image.height;
+    spec.nchannels = int(image.channels.size());
+    spec.format = imageio::PixelType::Float;
     spec.x = image.originX;
     spec.y = image.originY;
-    spec.full_x = 0;
-    spec.full_y = 0;
     spec.full_width = image.fullWidth > 0 ? image.fullWidth : image.width;
     spec.full_height = image.fullHeight > 0 ? image.fullHeight : image.height;
     spec.channelnames = image.channels;
     spec.alpha_channel = -1;
-    spec.attribute("compression", "zip");
-    spec.attribute("Software", "tessera 0.1.0");
-    for (const auto& [name, value] : attributes.ints) spec.attribute(name, value);
-    for (const auto& [name, value] : attributes.floats) spec.attribute(name, value);
-    for (const auto& [name, value] : attributes.strings) spec.attribute(name, value);
-    return WriteAtomically(path, spec, OIIO::TypeDesc::FLOAT, image.pixels.data(), error);
+    using imageio::Attribute;
+    spec.attributes = {Attribute::String("compression", "zip"),
+                       Attribute::String("Software", "tessera 0.1.0")};
+    for (const auto& [name, value] : attributes.ints)
+        spec.attributes.push_back(Attribute::Int(name, value));
+    for (const auto& [name, value] : attributes.floats)
+        spec.attributes.push_back(Attribute::Float(name, value));
+    for (const auto& [name, value] : attributes.strings)
+        spec.attributes.push_back(Attribute::String(name, value));
+    return WriteAtomically(path, spec, imageio::PixelType::Float, image.pixels.data(), error);
 }
 
 bool WritePngSrgb(const std::string& path, const FloatImage& image, float exposure,
@@ -105,10 +107,12 @@ bool WritePngSrgb(const std::string& path, const FloatImage& image, float exposu
     std::vector<uint8_t> bytes(n * 3);
     for (size_t i = 0; i < n; ++i)
         for (size_t c = 0; c < 3; ++c) bytes[3 * i + c] = EncodeSrgb8(image.pixels[nc * i + c] * scale);
-    OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("Software", "tessera 0.1.0");
-    return WriteAtomically(path, spec, OIIO::TypeDesc::UINT8, bytes.data(), error);
+    imageio::OutputSpec spec;
+    spec.width = image.width, spec.height = image.height, spec.nchannels = 3;
+    spec.format = imageio::PixelType::UInt8;
+    spec.attributes = {imageio::Attribute::String("oiio:ColorSpace", "sRGB"),
+                       imageio::Attribute::String("Software", "tessera 0.1.0")};
+    return WriteAtomically(path, spec, imageio::PixelType::UInt8, bytes.data(), error);
 }
 
 }  // namespace tessera::renderer

@@ -1,8 +1,8 @@
 #include "tessera/renderer/lights.h"
 
 #include "quiet_stderr.h"
+#include "tessera/imageio/image_io.h"
 
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -77,12 +77,13 @@ bool Environment::Load(const std::string& path, float scale, std::string* error)
         return false;
     }
     QuietStderr quiet;  // libpng prints its own error lines
-    auto in = OIIO::ImageInput::open(path);
+    std::string why;
+    auto in = imageio::OpenInput(path, &why);
     if (!in) {
-        *error = path + ": cannot read environment map: " + OIIO::geterror();
+        *error = path + ": cannot read environment map: " + why;
         return false;
     }
-    const OIIO::ImageSpec& spec = in->spec();
+    const imageio::ImageSpec& spec = in->spec();
     int w = spec.width, h = spec.height, nc = spec.nchannels;
     if (w <= 0 || h <= 0 || nc <= 0) {
         *error = path + ": empty environment map";
@@ -95,7 +96,7 @@ bool Environment::Load(const std::string& path, float scale, std::string* error)
         return false;
     }
     std::vector<float> pixels(size_t(w) * h * nc);
-    if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, pixels.data())) {
+    if (!in->ReadImage(nc, imageio::PixelType::Float, pixels.data())) {
         *error = path + ": cannot read environment map: " + in->geterror();
         return false;
     }

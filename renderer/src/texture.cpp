@@ -1,6 +1,7 @@
 #include "tessera/renderer/texture.h"
 
 #include "quiet_stderr.h"
+#include "tessera/imageio/image_io.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +9,6 @@
 #include <limits>
 #include <vector>
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -232,22 +231,16 @@ bool DecodeTextureImage(const unsigned char* data, size_t size, const std::strin
     };
     if (data == nullptr || size == 0) return fail("empty image data");
     QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
-    OIIO::Filesystem::IOMemReader reader(data, size);
     std::string name = FormatName(data, size, nameHint);
     // glTF colour and alpha are independent (unassociated): no premultiplication on read.
-    // OIIO 2.4's readers take the proxy from the configuration (the ioproxy argument of
-    // open() alone makes them look for a file on disk).
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    void* proxy = &reader;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto input = OIIO::ImageInput::open(name, &config, &reader);
+    std::string openError;
+    auto input = imageio::OpenMemoryInput(data, size, name, &openError);
     if (!input) {
-        std::string why = OIIO::geterror();
+        std::string& why = openError;
         why.erase(std::remove(why.begin(), why.end(), '\n'), why.end());
         return fail("cannot decode image" + (why.empty() ? std::string() : " (" + why + ")"));
     }
-    const OIIO::ImageSpec& spec = input->spec();
+    const imageio::ImageSpec& spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || spec.depth != 1)
         return fail("image has no usable pixels");
     size_t texels = size_t(spec.width) * size_t(spec.height);
@@ -278,10 +271,10 @@ bool DecodeTextureImage(const unsigned char* data, size_t size, const std::strin
         why.erase(std::remove(why.begin(), why.end(), '\n'), why.end());
         return fail("cannot decode image" + (why.empty() ? std::string() : " (" + why + ")"));
     };
-    if (spec.format == OIIO::TypeDesc::UINT8) {
+    if (spec.format == imageio::PixelType::UInt8) {
         // 8-bit data (most PNG and JPEG textures): exact table lookups instead of pow().
         std::vector<unsigned char> pixels(texels * size_t(channels));
-        if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, pixels.data()))
+        if (!input->ReadImage(channels, imageio::PixelType::UInt8, pixels.data()))
             return readError();
         float table[256], unit[256];
         for (int v = 0; v < 256; ++v) {
@@ -292,7 +285,7 @@ bool DecodeTextureImage(const unsigned char* data, size_t size, const std::strin
               [&](unsigned char v) { return unit[v]; });
     } else {
         std::vector<float> pixels(texels * size_t(channels));
-        if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, pixels.data()))
+        if (!input->ReadImage(channels, imageio::PixelType::Float, pixels.data()))
             return readError();
         store(
             pixels.data(),

@@ -25,7 +25,7 @@ target_compile_definitions(fuzz_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_S
 target_compile_options(fuzz_gltf PRIVATE -g -fsanitize=fuzzer,address,undefined
                                          -fno-sanitize-recover=undefined)
 target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_gltf PRIVATE glm::glm OpenImageIO::OpenImageIO
+target_link_libraries(fuzz_gltf PRIVATE glm::glm tessera::imageio_linked
                                         nlohmann_json::nlohmann_json TBB::tbb)
 
 # The tile-set reader (tessera::samplers, standard library only); seeds: the shipped sets.

@@ -1,6 +1,6 @@
 # tessera::textures — offline texture tile construction from exemplars (thesis 3.2), packing
-# textures, synthesis previews and their measures. OpenImageIO lives here (and in the
-# renderer), never in tessera::tiling.
+# textures, synthesis previews and their measures. Images through tessera::imageio
+# (OpenImageIO), never in tessera::tiling.
 include(${PROJECT_SOURCE_DIR}/cmake/TesseraOpenImageIO.cmake)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -10,5 +10,5 @@ add_library(tessera::textures ALIAS tessera_textures)
 target_include_directories(tessera_textures PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(tessera_textures PUBLIC tessera::tiling
-  PRIVATE OpenImageIO::OpenImageIO TBB::tbb nlohmann_json::nlohmann_json)
+  PRIVATE tessera::imageio TBB::tbb nlohmann_json::nlohmann_json)
 tessera_set_warnings(tessera_textures)

@@ -1,11 +1,11 @@
 #include "tessera/textures/image.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+
+#include "tessera/imageio/image_io.h"
 
 namespace tessera::textures {
 
@@ -47,19 +47,20 @@ bool IsLinearFormat(const std::string& path) {
 }  // namespace
 
 bool ReadImageFile(const std::string& path, Image* out, std::string* error) {
-    auto in = OIIO::ImageInput::open(path);
+    std::string why;
+    auto in = imageio::OpenInput(path, &why);
     if (!in) {
-        if (error) *error = "cannot read image: " + OIIO::geterror();
+        if (error) *error = "cannot read image: " + why;
         return false;
     }
-    const OIIO::ImageSpec& spec = in->spec();
+    const imageio::ImageSpec& spec = in->spec();
     const int w = spec.width, h = spec.height, n = spec.nchannels;
     if (w < 1 || h < 1 || n < 1 || int64_t(w) * h > (int64_t(1) << 28)) {
         if (error) *error = "unsupported image size " + std::to_string(w) + "x" + std::to_string(h);
         return false;
     }
     std::vector<float> px(size_t(w) * size_t(h) * size_t(n));
-    if (!in->read_image(0, 0, 0, n, OIIO::TypeDesc::FLOAT, px.data())) {
+    if (!in->ReadImage(n, imageio::PixelType::Float, px.data())) {
         if (error) *error = "cannot decode image: " + in->geterror();
         return false;
     }
@@ -83,16 +84,18 @@ bool WriteImageFile(const std::string& path, const Image& image, std::string* er
     // Keep the extension so that OpenImageIO picks the format from the temporary name.
     const std::filesystem::path p(path);
     const std::string tmp = (p.parent_path() / (".tmp-" + p.filename().string())).string();
-    auto outFile = OIIO::ImageOutput::create(path);
+    std::string why;
+    auto outFile = imageio::CreateOutput(path, &why);
     if (!outFile) {
-        if (error) *error = "cannot write image: " + OIIO::geterror();
+        if (error) *error = "cannot write image: " + why;
         return false;
     }
-    OIIO::ImageSpec spec(image.width, image.height, 3,
-                         linear ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-    if (linear) spec.attribute("compression", "zip");
+    imageio::OutputSpec spec;
+    spec.width = image.width, spec.height = image.height, spec.nchannels = 3;
+    spec.format = linear ? imageio::PixelType::Half : imageio::PixelType::UInt8;
+    if (linear) spec.attributes.push_back(imageio::Attribute::String("compression", "zip"));
     if (!outFile->open(tmp, spec) ||
-        !outFile->write_image(OIIO::TypeDesc::FLOAT, px.data()) || !outFile->close()) {
+        !outFile->WriteImage(imageio::PixelType::Float, px.data()) || !outFile->close()) {
         if (error) *error = "cannot write image: " + outFile->geterror();
         std::remove(tmp.c_str());
         return false;
