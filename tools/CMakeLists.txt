@@ -20,7 +20,7 @@ set(TESSERA_TOOL_DEFS "")
 # CaDiCaL (Debian libcadical-dev, no CMake config) for `tessera tiling pack --method sat`.
 find_path(CADICAL_INCLUDE_DIR cadical.hpp REQUIRED)
 find_library(CADICAL_LIBRARY cadical REQUIRED)
-list(APPEND TESSERA_TOOL_SOURCES packing_sat.cpp)
+list(APPEND TESSERA_TOOL_SOURCES packing_sat.cpp pruned_packing_sat.cpp)
 list(APPEND TESSERA_TOOL_LIBS ${CADICAL_LIBRARY})
 # Commands of optional components: compiled when the component is built (and the command
 # written); main.cpp registers what was compiled.

@@ -2,6 +2,8 @@
 //
 //   tessera tiling pack --colors C --set complete|compact --method search|sat|construct
 //                       [--all] [--size WxH] [--timeout SEC] [--force] -o packing.txt
+//   tessera tiling pack --colors C --set pruned --pairs 0-3 --method sat [--size WxH]
+//                       -o packing.txt      (pruned_packing_sat.h: least area first)
 //       search:    the thesis's backtracking TILE-PACKING (scanline, balance condition);
 //                  --all enumerates every solution and prints the count.
 //       sat:       CaDiCaL on a vertex-colour encoding (packing_sat.h).
@@ -25,10 +27,13 @@
 #include "commands.h"
 #include "file_output.h"
 #include "packing_sat.h"
+#include "pruned_packing_sat.h"
 #include "progress.h"
 #include "tessera/tiling/packing.h"
 #include "tessera/tiling/packing_construct.h"
 #include "tessera/tiling/packing_search.h"
+#include "tessera/tiling/pruned_packing.h"
+#include "tessera/tiling/tile_set.h"
 
 namespace tessera::tools {
 namespace {
@@ -60,6 +65,7 @@ struct PackOptions {
     bool force = false;
     std::string base;                // lift: complete packing over C/2 colours
     std::string symmetry = "shift";  // sat: "shift" (V(x + W/C, y) = V(x, y) + 1) or "none"
+    std::string pairs;               // pruned: the excluded colour pairs
     std::string output;
 };
 
@@ -77,7 +83,74 @@ std::string Describe(PackingKind kind, int colors, int width, int height) {
            " x " + std::to_string(height);
 }
 
+// --set pruned: a pruned packing (tiling/pruned_packing.h) of the pruned set of --pairs, by
+// SAT over the shapes of least area (pruned_packing_sat.h); --size fixes the shape.
+void RunPackPruned(const PackOptions& o) {
+    std::string why;
+    if (!CheckColorCount(o.colors, &why)) throw CommandError("--colors: " + why);
+    if (o.method != "sat") throw CommandError("--method " + o.method + ": a pruned set is packed by sat");
+    if (o.pairs.empty()) throw CommandError("--pairs: a pruned set needs its excluded pairs, e.g. 0-3");
+    std::vector<ColorPair> pairs;
+    if (!ParseColorPairs(o.pairs, o.colors, &pairs, &why))
+        throw CommandError("--pairs " + o.pairs + ": " + why);
+    TileSet set;
+    if (!PrunedTileSet(o.colors, pairs, &set, &why)) throw CommandError("--pairs: " + why);
+    CheckWritable(o.output, "-o");
+    Packing packing;
+    ProgressLine progress("pack sat C=" + std::to_string(o.colors) + " pruned " + o.pairs);
+    std::vector<PrunedSatAttempt> attempts;
+    if (!o.size.empty()) {
+        const auto [w, h] = ParseIntPair(o.size, 'x', "--size");
+        if (int64_t(w) * h < set.size() || w < 2 || h < 2)
+            throw CommandError("--size " + o.size + ": does not hold the " +
+                               std::to_string(set.size()) + " tiles of the pruned set");
+        const PrunedSatAttempt a = SolvePrunedPackingSat(set, pairs, w, h, -1, &packing);
+        attempts.push_back(a);
+        if (a.status != PrunedSatStatus::Found)
+            throw CommandError("no pruned packing of size " + o.size + " exists (SAT: unsatisfiable)");
+    } else {
+        PrunedPackingSearch search;
+        search.progress = [&](int i, int n, int w, int h) {
+            progress.Update(double(i) / n, std::to_string(w) + "x" + std::to_string(h));
+        };
+        if (!FindPrunedPacking(o.colors, pairs, search, &packing, &attempts, &why))
+            throw CommandError(why);
+    }
+    progress.Finish();
+    PrunedPackingInfo info;
+    if (!ValidatePrunedPacking(packing, &info, &why) || info.set.tiles != set.tiles)
+        throw CommandError("internal error: the sat result fails validation: " + why);
+    std::string tried;
+    for (const PrunedSatAttempt& a : attempts)
+        tried += (tried.empty() ? "" : ", ") + std::to_string(a.width) + "x" +
+                 std::to_string(a.height) +
+                 (a.status == PrunedSatStatus::Found
+                      ? " found"
+                      : (a.status == PrunedSatStatus::Unsatisfiable ? " none" : " gave up"));
+    const std::string comment =
+        "Pruned corner-tile packing over C=" + std::to_string(o.colors) + " colors without the "
+        "pairs " + o.pairs + " (" + std::to_string(packing.width) + " x " +
+        std::to_string(packing.height) + " tiles: the " + std::to_string(set.size()) +
+        " tiles of the pruned set, " + std::to_string(info.duplicates) + " of them twice).\n"
+        "Made by: tessera tiling pack --colors " + std::to_string(o.colors) +
+        " --set pruned --pairs " + o.pairs + " --method sat" +
+        (o.size.empty() ? "" : " --size " + o.size) + "\n"
+        "Method: SAT (CaDiCaL, tools/pruned_packing_sat.cpp); shapes tried: " + tried + "\n"
+        "Tile index i = c_nw + c_sw*C + c_se*C^2 + c_ne*C^3  (digit j = (i / C^j) mod C; j=0 nw, "
+        "1 sw, 2 se, 3 ne).\n"
+        "Rows are listed top (largest y) to bottom (y = 0); columns left (x = 0) to right.\n"
+        "The arrangement is toroidal: corner colors match across both wrap-arounds.";
+    WriteFileAtomically(o.output, FormatPacking(packing, comment));
+    std::printf("%s: pruned packing (%lld tiles, %lld twice) over C = %d colours, %d x %d "
+                "(sat, %.2f s)\n",
+                o.output.c_str(), static_cast<long long>(set.size()),
+                static_cast<long long>(info.duplicates), o.colors, packing.width,
+                packing.height, progress.ElapsedSeconds());
+}
+
 void RunPack(const PackOptions& o) {
+    if (o.set == "pruned") return RunPackPruned(o);
+    if (!o.pairs.empty()) throw CommandError("--pairs: only for --set pruned");
     // Reject bad input up front.
     if (o.colors < 2) throw CommandError("--colors: must be at least 2, got " + std::to_string(o.colors));
     if (o.colors > kMaxPackColors && !o.force)
@@ -91,7 +164,7 @@ void RunPack(const PackOptions& o) {
     } else if (o.set == "compact") {
         kind = PackingKind::Compact;
     } else {
-        throw CommandError("--set: unknown set '" + o.set + "' (complete, compact)");
+        throw CommandError("--set: unknown set '" + o.set + "' (complete, compact, pruned)");
     }
     if (o.method != "search" && o.method != "sat" && o.method != "construct" && o.method != "lift")
         throw CommandError("--method: unknown method '" + o.method +
@@ -285,7 +358,21 @@ void RunCheck(const CheckOptions& o) {
         std::string error;
         if (!ReadPacking(file, &p, &error)) throw CommandError(error);
         PackingKind kind;
-        if (!ValidatePacking(p, &kind, &error)) throw CommandError(error);
+        if (!ValidatePacking(p, &kind, &error)) {
+            // Not complete or compact: a pruned packing (duplicates allowed)?
+            PrunedPackingInfo info;
+            std::string why;
+            if (!ValidatePrunedPacking(p, &info, &why) || info.excludedPairs.empty())
+                throw CommandError(error);
+            std::string pairs;
+            for (const ColorPair& q : info.excludedPairs)
+                pairs += (pairs.empty() ? "" : ",") + std::to_string(q.a) + "-" + std::to_string(q.b);
+            std::printf("%s: valid pruned packing (%lld tiles without the pairs %s, %lld "
+                        "twice) over C = %d colours, %d x %d\n",
+                        file.c_str(), static_cast<long long>(info.set.size()), pairs.c_str(),
+                        static_cast<long long>(info.duplicates), p.colors, p.width, p.height);
+            continue;
+        }
         std::string note = p.colors == 2 ? " (for C = 2 the compact set is the complete set)" : "";
         std::printf("%s: valid %s%s\n", file.c_str(),
                     Describe(kind, p.colors, p.width, p.height).c_str(), note.c_str());
@@ -299,7 +386,10 @@ void AddPackingCommands(CLI::App& tiling) {
     CLI::App* cmd = tiling.add_subcommand(
         "pack", "Find or construct a packing: every tile of the set once, toroidally matching");
     cmd->add_option("--colors", pack->colors, "Number of corner colours C (2..10; more with --force)");
-    cmd->add_option("--set", pack->set, "Tile set: complete (C^4 tiles) or compact (2C^3, balanced)");
+    cmd->add_option("--set", pack->set,
+                    "Tile set: complete (C^4 tiles), compact (2C^3, balanced) or pruned "
+                    "(without --pairs; some tiles twice; --method sat)");
+    cmd->add_option("--pairs", pack->pairs, "pruned: excluded colour pairs, e.g. 0-3 or 0-2,1-3");
     cmd->add_option("--method", pack->method,
                     "search (backtracking, thesis 3.3), sat (CaDiCaL), construct (direct) or "
                     "lift (complete, even C: a C/2 packing plus a binary layer by SAT)");

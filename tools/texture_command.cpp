@@ -4,9 +4,10 @@
 //   tessera texture build --exemplar a.png [--exemplar b.png ...] --colors C
 //                         --set complete|compact|pruned [--pairs 0-1,...|--rho rho.png]
 //                         [--tile-size T] [--seed S] [--merge cut|blend] [--packing FILE]
-//                         -o dir/
+//                         [--layout packing|atlas] -o dir/
 //   tessera texture synth dir/ --method deterministic|stochastic|semistochastic|unmatched
-//                         --size 10x10 [--rho rho.png] [--seed S] [--measure] -o big.png
+//                         --size 10x10 [--rho rho.png] [--seed S] [--measure]
+//                         [--tiling XxY --origin x,y] -o big.png
 //   tessera texture viewer dir/ [--size XxY] -o viewer.html
 #include <CLI/CLI.hpp>
 
@@ -16,6 +17,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <tuple>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,7 @@
 #include "commands.h"
 #include "file_output.h"
 #include "progress.h"
+#include "pruned_packing_sat.h"
 #include "tessera/textures/image.h"
 #include "tessera/textures/packing_texture.h"
 #include "tessera/textures/synthesis.h"
@@ -30,6 +33,7 @@
 #include "tessera/textures/tile_construction.h"
 #include "tessera/textures/tile_directory.h"
 #include "tessera/tiling/packing.h"
+#include "tessera/tiling/pruned_packing.h"
 #include "tessera/tiling/semi_stochastic_coloring.h"
 #include "tessera/tiling/tile_texture.h"
 #include "tessera/tiling/tile_set.h"
@@ -52,7 +56,8 @@ struct BuildOptions {
     int tileSize = 0;            // 0: half the smallest exemplar side
     uint64_t seed = 1;
     std::string merge = "cut";
-    std::string packing;         // default: data/packings/<set>_c<C>.txt
+    std::string packing;         // default: data/packings/<set>_c<C>.txt; pruned: searched
+    std::string layout = "packing";  // pruned sets: packing (searched) or atlas (comparison)
     std::string output;
 };
 
@@ -64,6 +69,8 @@ struct SynthOptions {
     uint64_t seed = 1;
     bool measure = false;
     std::string sources;  // optional: the per-pixel source picture
+    std::string tiling;   // the whole tiling XxY of which --size is a window (default: --size)
+    std::string origin;   // the window's first tile x,y (y up)
     std::string output;
 };
 
@@ -76,6 +83,19 @@ Image ReadExemplar(const std::string& path, const std::string& flag) {
 
 tiling::ColorProbabilityGrid ReadRho(const std::string& path, int colors) {
     return RhoFromImage(ReadExemplar(path, "--rho"), colors);
+}
+
+// data/pruned-packings/pruned_c<C>_<a>-<b>[,<a>-<b>...].txt (pairs a < b, in order): the
+// shipped pruned packings (tessera tiling pack --set pruned), used before searching.
+std::string ShippedPrunedPacking(int colors, std::vector<tiling::ColorPair> pairs) {
+    for (auto& p : pairs)
+        if (p.a > p.b) std::swap(p.a, p.b);
+    std::sort(pairs.begin(), pairs.end(),
+              [](const auto& x, const auto& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+    std::string name = "pruned_c" + std::to_string(colors) + "_";
+    for (size_t i = 0; i < pairs.size(); ++i)
+        name += (i ? "," : "") + std::to_string(pairs[i].a) + "-" + std::to_string(pairs[i].b);
+    return std::string(TESSERA_DATA_DIR) + "/pruned-packings/" + name + ".txt";
 }
 
 // Writes dir through a temporary sibling directory, so that a failed build leaves nothing.
@@ -126,6 +146,10 @@ void RunBuild(const BuildOptions& o) {
     info.set = o.set;
     for (const std::string& e : o.exemplars) info.exemplars.push_back(fs::path(e).filename().string());
     tiling::TileSet set;
+    if (o.layout != "packing" && o.layout != "atlas")
+        throw CommandError("--layout " + o.layout + ": expected packing or atlas");
+    if (o.layout == "atlas" && o.set != "pruned")
+        throw CommandError("--layout atlas: only for --set pruned");
     if (o.set == "complete" || o.set == "compact") {
         if (!o.pairs.empty() || !o.rho.empty())
             throw CommandError("--pairs/--rho: only for --set pruned");
@@ -166,8 +190,42 @@ void RunBuild(const BuildOptions& o) {
         if (!tiling::PrunedTileSet(o.colors, pairs, &set, &why))
             throw CommandError("--pairs: " + why);
         info.excludedPairs = pairs;
-        info.layout = "atlas";
-        info.grid = AtlasGrid(set);
+        if (o.layout == "atlas") {
+            info.layout = "atlas";
+            info.grid = AtlasGrid(set);
+        } else if (!o.packing.empty() || fs::exists(ShippedPrunedPacking(o.colors, pairs))) {
+            // A given or shipped pruned packing: it must hold exactly this pruned set.
+            const std::string path =
+                !o.packing.empty() ? o.packing : ShippedPrunedPacking(o.colors, pairs);
+            tiling::PrunedPackingInfo pi;
+            if (!tiling::ReadPacking(path, &info.grid, &why) ||
+                !tiling::ValidatePrunedPacking(info.grid, &pi, &why))
+                throw CommandError("--packing " + why);
+            if (info.grid.colors != o.colors || pi.set.tiles != set.tiles)
+                throw CommandError("--packing " + path +
+                                   ": does not hold the pruned set of these pairs");
+            info.layout = "packing";
+            info.packingSource = fs::path(path).filename().string();
+        } else {
+            // No shipped packing: find one (pruned_packing_sat.h).
+            ProgressLine progress("pruned packing");
+            PrunedPackingSearch search;
+            search.progress = [&](int i, int n, int w, int h) {
+                progress.Update(double(i) / n, "SAT " + std::to_string(w) + "x" + std::to_string(h));
+            };
+            std::vector<PrunedSatAttempt> attempts;
+            if (!FindPrunedPacking(o.colors, pairs, search, &info.grid, &attempts, &why))
+                throw CommandError("--set pruned: " + why);
+            progress.Finish(std::to_string(info.grid.width) + "x" +
+                            std::to_string(info.grid.height) + " after " +
+                            std::to_string(attempts.size()) + " shapes");
+            info.layout = "packing";
+            info.packingSource = "SAT search (tools/pruned_packing_sat.cpp), " +
+                                 std::to_string(info.grid.width) + "x" +
+                                 std::to_string(info.grid.height) + ", " +
+                                 std::to_string(info.grid.TileCount() - set.size()) +
+                                 " duplicate tiles";
+        }
     } else {
         throw CommandError("--set " + o.set + ": expected complete, compact or pruned");
     }
@@ -224,8 +282,17 @@ void RunSynth(const SynthOptions& o) {
     std::unique_ptr<tiling::ColorProbabilityGrid> rho;
     if (!o.rho.empty())
         rho = std::make_unique<tiling::ColorProbabilityGrid>(ReadRho(o.rho, d.info.colors));
+    // A window of a larger tiling: --tiling XxY (default: the window) at --origin x,y.
+    int64_t tilingX = sx, tilingY = sy, x0 = 0, y0 = 0;
+    if (!o.tiling.empty())
+        std::tie(tilingX, tilingY) = ParseIntPair(o.tiling, 'x', "--tiling", 1, 2147483647);
+    if (!o.origin.empty()) std::tie(x0, y0) = ParseIntPair(o.origin, ',', "--origin", 0, 2147483647);
+    if (x0 + sx > tilingX || y0 + sy > tilingY)
+        throw CommandError("--origin " + (o.origin.empty() ? "0,0" : o.origin) + ": the " + o.size +
+                           " window does not fit into the tiling");
     std::vector<int32_t> grid;
-    if (!MakeTileGrid(d.tileSet, method, sx, sy, o.seed, rho.get(), &grid, &why))
+    if (!MakeTileWindow(d.tileSet, method, tilingX, tilingY, x0, y0, sx, sy, o.seed, rho.get(),
+                        &grid, &why))
         throw CommandError("--method " + o.method + ": " + why);
     const Image img = SynthesizeImage(d.tiles, t, sx, sy, grid);
     if (!WriteImageFile(o.output, img, &why)) throw CommandError(o.output + ": " + why);
@@ -255,6 +322,10 @@ void RunSynth(const SynthOptions& o) {
         std::printf("repetition: autocorrelation peak %.4f at (%d, %d) for shifts >= %d px; "
                     "identical 8-neighbour tiles %.4f\n",
                     peak, dx, dy, t, IdenticalNeighbourFraction(grid, sx, sy));
+        std::printf("local repetition (thesis 2.4): NI %.4f identically coloured 8-neighbours "
+                    "per lattice point (8/C = %.4f for random colours)\n",
+                    LatticeIdenticalNeighbors(grid, sx, sy, d.info.colors),
+                    8.0 / d.info.colors);
     }
 }
 
@@ -279,7 +350,10 @@ void AddTextureCommands(CLI::App& app) {
     build->add_option("--tile-size", b->tileSize, "Tile side in pixels (0: half the exemplar)");
     build->add_option("--seed", b->seed, "Seed of the patch locations");
     build->add_option("--merge", b->merge, "cut (minimum-error cut) or blend (comparison)");
-    build->add_option("--packing", b->packing, "Packing file (default: the shipped one)");
+    build->add_option("--packing", b->packing,
+                      "Packing file (default: the shipped one; pruned sets: found by SAT)");
+    build->add_option("--layout", b->layout,
+                      "pruned: packing (default) or atlas (separate tiles, for comparison)");
     build->add_option("-o,--output", b->output, "Output directory")->required();
     build->callback([b] { RunBuild(*b); });
 
@@ -295,6 +369,9 @@ void AddTextureCommands(CLI::App& app) {
     synth->add_flag("--measure", s->measure,
                     "Print seam visibility and repetition measures of the result");
     synth->add_option("--sources", s->sources, "Also write the per-pixel source picture");
+    synth->add_option("--tiling", s->tiling,
+                      "A larger tiling XxY of which --size is a window (direct colour functions)");
+    synth->add_option("--origin", s->origin, "The window's first tile x,y in that tiling (y up)");
     synth->add_option("-o,--output", s->output, "Output image (.png, .exr)")->required();
     synth->callback([s] { RunSynth(*s); });
 

@@ -1,6 +1,8 @@
-// tessera texture filtering dir/ [--res 480x270] [--ref-spp 1024] [--tiles 200] -o prefix
+// tessera texture filtering dir/ [--res 480x270] [--ref-spp 1024] [--tiles 200]
+//                           [--rho rho.png [--seed S]] -o prefix
 // The filtering experiment of issue 11: a pinhole camera 1 unit above an infinite plane
-// covered by a deterministic corner tiling (one tile per unit), looking towards the horizon.
+// covered by a deterministic corner tiling (one tile per unit; semi-stochastic with --rho,
+// which a pruned set's packing needs), looking towards the horizon.
 // Each pixel is shaded once at its centre with a trilinear lookup driven by the pixel's
 // footprint (finite differences of the plane hits of neighbouring pixel centres), in two ways:
 //   packing:  TileTextureMap into the packing texture, one MIP pyramid over the whole texture
@@ -29,9 +31,11 @@
 #include "progress.h"
 #include "tessera/renderer/texture.h"
 #include "tessera/textures/image.h"
+#include "tessera/textures/synthesis.h"
 #include "tessera/textures/tile_directory.h"
 #include "tessera/tiling/deterministic_coloring.h"
 #include "tessera/tiling/lattice_hash.h"
+#include "tessera/tiling/semi_stochastic_coloring.h"
 #include "tessera/tiling/tile_texture.h"
 
 namespace tessera::tools {
@@ -42,6 +46,8 @@ struct FilteringOptions {
     std::string res = "480x270";
     int refSpp = 1024;
     int tiles = 200;
+    std::string rho;    // semi-stochastic tiling (default: deterministic)
+    uint64_t seed = 1;
     std::string output;
 };
 
@@ -61,8 +67,10 @@ void RunFiltering(const FilteringOptions& o) {
     textures::TileDirectory d;
     std::string why;
     if (!textures::ReadTileDirectory(o.dir, &d, &why)) throw CommandError(why);
-    if (d.info.layout != "packing" || d.info.set != "complete")
-        throw CommandError(o.dir + ": needs a complete set in a packing layout");
+    if (d.info.layout != "packing" || d.info.set == "compact")
+        throw CommandError(o.dir + ": needs a complete or pruned set in a packing layout");
+    if (d.info.set == "pruned" && o.rho.empty())
+        throw CommandError("--rho: a pruned set needs a semi-stochastic tiling (a rho image)");
     const auto [w, h] = ParseIntPair(o.res, 'x', "--res", 8, 4096);
     if (o.refSpp < 1 || o.refSpp > 65536)
         throw CommandError("--ref-spp " + std::to_string(o.refSpp) + ": must be in [1, 65536]");
@@ -70,11 +78,23 @@ void RunFiltering(const FilteringOptions& o) {
     for (const char* k : {"-reference.png", "-packing.png", "-separate.png"})
         CheckWritable(o.output + k, "-o");
     const int c = d.info.colors, X = o.tiles;
-    tiling::DeterministicColoring hc;
-    if (!tiling::DeterministicColoring::Create(c, X, X, &hc, &why)) throw CommandError(why);
     tiling::TileTextureMap map;
-    if (!tiling::TileTextureMap::ForColorFunction(d.info.grid, hc, X, X, &map, &why))
-        throw CommandError(why);
+    if (o.rho.empty()) {
+        tiling::DeterministicColoring hc;
+        if (!tiling::DeterministicColoring::Create(c, X, X, &hc, &why)) throw CommandError(why);
+        if (!tiling::TileTextureMap::ForColorFunction(d.info.grid, hc, X, X, &map, &why))
+            throw CommandError(why);
+    } else {
+        // Semi-stochastic over the rho (any packing the tiling's tiles are in: pruned too).
+        textures::Image rhoImage;
+        if (!textures::ReadImageFile(o.rho, &rhoImage, &why))
+            throw CommandError("--rho " + o.rho + ": " + why);
+        tiling::SemiStochasticColoring hs;
+        if (!tiling::SemiStochasticColoring::FromGrid(textures::RhoFromImage(rhoImage, c), X, X,
+                                                      o.seed, &hs, &why) ||
+            !tiling::TileTextureMap::ForBoundedColorFunction(d.info.grid, hs, X, X, &map, &why))
+            throw CommandError("--rho " + o.rho + ": " + why);
+    }
     const renderer::TextureImage packingTex = ToLinear(d.texture);
     const renderer::MipMap packingMip(packingTex);
     std::vector<renderer::TextureImage> tileTex(d.tiles.size());
@@ -195,10 +215,14 @@ void AddTextureFilteringCommand(CLI::App& texture) {
     CLI::App* cmd = texture.add_subcommand(
         "filtering", "Grazing-view filtering experiment: packing texture vs separate tiles "
                      "against a supersampled reference");
-    cmd->add_option("dir", o->dir, "Texture tile directory (complete set)")->required();
+    cmd->add_option("dir", o->dir, "Texture tile directory (complete or pruned set)")->required();
     cmd->add_option("--res", o->res, "Image size WIDTHxHEIGHT");
     cmd->add_option("--ref-spp", o->refSpp, "Reference samples per pixel (a square number)");
     cmd->add_option("--tiles", o->tiles, "Tiling size (tiles per side, one per unit)");
+    cmd->add_option("--rho", o->rho,
+                    "Semi-stochastic tiling of this colour probability image (pruned sets "
+                    "need it; default: deterministic)");
+    cmd->add_option("--seed", o->seed, "Semi-stochastic seed");
     cmd->add_option("-o,--output", o->output, "Output prefix for the three pictures")->required();
     cmd->callback([o] { RunFiltering(*o); });
 }

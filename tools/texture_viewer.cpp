@@ -1,5 +1,5 @@
-// tessera texture viewer dir/ [--size XxY] [--method deterministic|stochastic] [--seed S]
-//                         -o viewer.html
+// tessera texture viewer dir/ [--size XxY] [--method deterministic|stochastic|semistochastic]
+//                         [--rho rho.png] [--seed S] -o viewer.html
 // Writes one HTML file (the packing texture inlined as a data URI) whose WebGL2 fragment
 // shader does what thesis A.1 does, per pixel: the tile of the pixel, its four corner colours
 // from the colour function, the tile index i = c_nw + c_sw C + c_se C^2 + c_ne C^3, its place
@@ -14,7 +14,10 @@
 // (as DeterministicColoring::IndexY), and the colour as the largest c with
 // i' >= ceil(c P / C) (thresholds computed exactly here), where A.1's float
 // ratio would return colour C once P > 2^24. Stochastic tilings use the same permutation
-// tables as tiling::StochasticColoring (passed in as a texture).
+// tables as tiling::StochasticColoring (passed in as a texture). Semi-stochastic tilings
+// (complete or pruned sets, whose pruned packing the page holds like any packing) are
+// stored: the tool makes the X x Y tiling as `texture synth` does and passes its tile
+// indices as an integer texture (X, Y <= 4096).
 //
 // The view: URL parameters x, y (top-left of the view in tiling texels, measured from the
 // tiling's top-left corner, as `tessera texture synth` images are), scale (tiling texels per
@@ -33,6 +36,8 @@
 #include "cli_parse.h"
 #include "commands.h"
 #include "file_output.h"
+#include "tessera/textures/image.h"
+#include "tessera/textures/synthesis.h"
 #include "tessera/textures/tile_directory.h"
 #include "tessera/tiling/deterministic_coloring.h"
 #include "tessera/tiling/lattice_hash.h"
@@ -43,8 +48,9 @@ namespace {
 
 struct ViewerOptions {
     std::string dir;
-    std::string size = "1000000x1000000";
-    std::string method = "deterministic";
+    std::string size;    // default 10^6 x 10^6 (semistochastic: 64 x 64)
+    std::string method;  // default deterministic (pruned sets: semistochastic)
+    std::string rho;     // semistochastic: the colour probability image
     uint64_t seed = 1;
     std::string output;
 };
@@ -93,7 +99,8 @@ uniform sampler2D tex;          // packing texture (image rows top first)
 uniform isampler2D positions;   // tile index -> py * W + px (y up)
 uniform usampler2D perm;        // stochastic: row 0 = P1 (1024), row 1 = P2 (1025)
 uniform usampler2D ytab;        // deterministic y term l2 m2 mod p2 by base-3 digit groups
-uniform int method;             // 0 deterministic, 1 stochastic
+uniform isampler2D grid;        // stored tiling (semistochastic): tile index of tile (x, y)
+uniform int method;             // 0 deterministic, 1 stochastic, 2 stored
 uniform uint nc;
 uniform ivec2 tpsize;           // packing W, H (tiles)
 uniform float tileSize;
@@ -156,13 +163,18 @@ void main() {
   uint rowDown = (originTile.y + uint(int(cell.y))) % tsize.y;
   uint ty = tsize.y - 1u - rowDown;           // y up, as the colour function counts
   uint cSW, cSE, cNW, cNE;
+  uint tile;
+  if (method == 2) {
+    tile = uint(texelFetch(grid, ivec2(int(tx), int(ty)), 0).r);
+  } else {
   if (method == 0) {
     uvec2 x0 = detX(tx), x1 = detX(tx + 1u), y0 = detY(ty), y1 = detY(ty + 1u);
     cSW = detColor(x0, y0); cSE = detColor(x1, y0); cNW = detColor(x0, y1); cNE = detColor(x1, y1);
   } else {
     cSW = stoColor(tx, ty); cSE = stoColor(tx + 1u, ty); cNW = stoColor(tx, ty + 1u); cNE = stoColor(tx + 1u, ty + 1u);
   }
-  uint tile = cNW + nc * (cSW + nc * (cSE + nc * cNE));
+  tile = cNW + nc * (cSW + nc * (cSE + nc * cNE));
+  }
   int pos = texelFetch(positions, ivec2(int(tile % 4096u), int(tile / 4096u)), 0).r;
   int px = pos % tpsize.x, py = pos / tpsize.x;
   vec2 size = vec2(tpsize) * tileSize;
@@ -176,7 +188,9 @@ canvas.width = W; canvas.height = H; canvas.style.width = W + "px"; canvas.style
 const gl = canvas.getContext("webgl2", {antialias: false, preserveDrawingBuffer: true});
 const hud = document.getElementById("hud");
 const view = {x: +(q.get("x") || 0), y: +(q.get("y") || 0), scale: +(q.get("scale") || 1),
-              method: (q.get("method") || CONFIG.method) === "stochastic" ? 1 : 0};
+              method: {deterministic: 0, stochastic: 1, semistochastic: 2}[q.get("method") || CONFIG.method] || 0};
+if (CONFIG.methods.indexOf(["deterministic", "stochastic", "semistochastic"][view.method]) < 0)
+  view.method = ["deterministic", "stochastic", "semistochastic"].indexOf(CONFIG.methods[0]);
 function compile(type, src) {
   const s = gl.createShader(type); gl.shaderSource(s, src); gl.compileShader(s);
   if (!gl.getShaderParameter(s, gl.COMPILE_STATUS)) throw new Error(gl.getShaderInfoLog(s));
@@ -227,6 +241,14 @@ function setup(img) {
   for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER]) gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
   gl.uniform1i(u("tex"), 0); gl.uniform1i(u("positions"), 1); gl.uniform1i(u("perm"), 2);
   gl.uniform1i(u("ytab"), 3);
+  // The stored tiling (semistochastic): X x Y tile indices, row 0 = tile row y = 0.
+  const gw = CONFIG.grid.length ? CONFIG.tilesX : 1, gh = CONFIG.grid.length ? CONFIG.tilesY : 1;
+  const gd = new Int32Array(gw * gh); if (CONFIG.grid.length) gd.set(CONFIG.grid);
+  gl.activeTexture(gl.TEXTURE4);
+  const gt = gl.createTexture(); gl.bindTexture(gl.TEXTURE_2D, gt);
+  gl.texImage2D(gl.TEXTURE_2D, 0, gl.R32I, gw, gh, 0, gl.RED_INTEGER, gl.INT, gd);
+  for (const p of [gl.TEXTURE_MIN_FILTER, gl.TEXTURE_MAG_FILTER]) gl.texParameteri(gl.TEXTURE_2D, p, gl.NEAREST);
+  gl.uniform1i(u("grid"), 4);
   gl.uniform1ui(u("nc"), CONFIG.colors);
   gl.uniform2i(u("tpsize"), CONFIG.packingW, CONFIG.packingH);
   gl.uniform1f(u("tileSize"), CONFIG.tileSize);
@@ -251,7 +273,7 @@ function draw() {
   gl.viewport(0, 0, W, H);
   gl.drawArrays(gl.TRIANGLES, 0, 3);
   hud.textContent = `${CONFIG.tilesX} x ${CONFIG.tilesY} tiles, C = ${CONFIG.colors}, ` +
-    `${view.method ? "stochastic" : "deterministic"}\nview x ${view.x.toFixed(1)} y ${view.y.toFixed(1)} ` +
+    `${["deterministic", "stochastic", "semistochastic"][view.method]}\nview x ${view.x.toFixed(1)} y ${view.y.toFixed(1)} ` +
     `scale ${view.scale.toPrecision(3)} texels/pixel (drag, wheel; m: method)`;
 }
 const img = new Image();
@@ -277,7 +299,10 @@ onmouseup = () => { drag = null; };
 onmousemove = (e) => { if (!drag) return; view.x -= (e.clientX - drag[0]) * view.scale; view.y -= (e.clientY - drag[1]) * view.scale; drag = [e.clientX, e.clientY]; draw(); };
 canvas.onwheel = (e) => { e.preventDefault(); const k = Math.exp(e.deltaY * 0.002);
   view.x += e.clientX * view.scale * (1 - k); view.y += e.clientY * view.scale * (1 - k); view.scale *= k; draw(); };
-onkeydown = (e) => { if (e.key === "m") { view.method ^= 1; draw(); } };
+onkeydown = (e) => { if (e.key === "m") {  // next method the page has
+  const names = ["deterministic", "stochastic", "semistochastic"];
+  const k = CONFIG.methods.indexOf(names[view.method]);
+  view.method = names.indexOf(CONFIG.methods[(k + 1) % CONFIG.methods.length]); draw(); } };
 </script></body></html>
 )HTML";
 
@@ -285,22 +310,51 @@ void RunViewer(const ViewerOptions& o) {
     textures::TileDirectory d;
     std::string why;
     if (!textures::ReadTileDirectory(o.dir, &d, &why)) throw CommandError(why);
-    if (d.info.layout != "packing" || d.info.set != "complete")
-        throw CommandError(o.dir + ": the viewer needs a complete set in a packing layout (a "
-                                   "direct colour function), this one is " + d.info.set);
-    if (o.method != "deterministic" && o.method != "stochastic")
-        throw CommandError("--method " + o.method + ": expected deterministic or stochastic");
-    const auto [sx, sy] = ParseIntPair(o.size, 'x', "--size", 1, 2147483647);
+    const bool pruned = d.info.set == "pruned";
+    if (d.info.layout != "packing" || d.info.set == "compact")
+        throw CommandError(o.dir + ": the viewer needs a complete or pruned set in a packing "
+                                   "layout, this one is " + d.info.set + " (" + d.info.layout +
+                                   ")");
+    const std::string method = !o.method.empty() ? o.method
+                                                 : (pruned ? "semistochastic" : "deterministic");
+    if (method != "deterministic" && method != "stochastic" && method != "semistochastic")
+        throw CommandError("--method " + method +
+                           ": expected deterministic, stochastic or semistochastic");
+    if (pruned && method != "semistochastic")
+        throw CommandError("--method " + method + ": a pruned set takes semistochastic");
+    if ((method == "semistochastic") != !o.rho.empty())
+        throw CommandError("--rho: needed by, and only by, --method semistochastic");
+    const std::string defaultSize = method == "semistochastic" ? "64x64" : "1000000x1000000";
+    const std::string sizeText = o.size.empty() ? defaultSize : o.size;
+    const auto [sx, sy] = ParseIntPair(sizeText, 'x', "--size", 1,
+                                       method == "semistochastic" ? 4096 : 2147483647);
     CheckWritable(o.output, "-o");
     const int c = d.info.colors;
     tiling::DeterministicColoring h;
     if (!tiling::DeterministicColoring::Create(c, sx, sy, &h, &why))
-        throw CommandError("--size " + o.size + ": " + why);
+        throw CommandError("--size " + sizeText + ": " + why);
     const tiling::StochasticColoring sto(c, o.seed);
     const tiling::Packing& p = d.info.grid;
+    // Tile index -> packing position; a pruned packing's duplicates: the first copy, bottom
+    // row first (as tiling::TileTextureMap).
     std::vector<int32_t> positions(size_t(tiling::CompleteTileCount(c)), -1);
     for (int y = 0; y < p.height; ++y)
-        for (int x = 0; x < p.width; ++x) positions[size_t(p.At(x, y))] = y * p.width + x;
+        for (int x = 0; x < p.width; ++x)
+            if (positions[size_t(p.At(x, y))] < 0) positions[size_t(p.At(x, y))] = y * p.width + x;
+    // Semi-stochastic: the stored tiling, as `texture synth` makes it (one tile index per tile).
+    std::vector<int32_t> grid;
+    if (method == "semistochastic") {
+        textures::Image rhoImage;
+        if (!textures::ReadImageFile(o.rho, &rhoImage, &why))
+            throw CommandError("--rho " + o.rho + ": " + why);
+        const tiling::ColorProbabilityGrid rho = textures::RhoFromImage(rhoImage, c);
+        if (!textures::MakeTileGrid(d.tileSet, textures::TilingMethod::SemiStochastic, sx, sy,
+                                    o.seed, &rho, &grid, &why))
+            throw CommandError("--rho " + o.rho + ": " + why);
+    }
+    std::vector<std::string> methods;
+    if (method == "semistochastic") methods = {"semistochastic"};
+    else methods = {"deterministic", "stochastic"};
     std::ostringstream cfg;
     auto list = [&](const auto& values) {
         cfg << "[";
@@ -310,8 +364,12 @@ void RunViewer(const ViewerOptions& o) {
     const tiling::UInt128 prod = tiling::UInt128(h.p1()) * h.p2();
     cfg << "{\"colors\":" << c << ",\"tileSize\":" << d.info.tileSize << ",\"packingW\":"
         << p.width << ",\"packingH\":" << p.height << ",\"tilesX\":" << sx
-        << ",\"tilesY\":" << sy << ",\"method\":\"" << o.method << "\",\"positions\":";
+        << ",\"tilesY\":" << sy << ",\"method\":\"" << method << "\",\"methods\":[";
+    for (size_t k = 0; k < methods.size(); ++k) cfg << (k ? "," : "") << '"' << methods[k] << '"';
+    cfg << "],\"positions\":";
     list(positions);
+    cfg << ",\"grid\":";
+    list(grid);
     cfg << ",\"perm1\":";
     list(sto.Table1());
     cfg << ",\"perm2\":";
@@ -343,9 +401,9 @@ void RunViewer(const ViewerOptions& o) {
     page.replace(page.find("@CONFIG@"), 8, cfg.str());
     page.replace(page.find("@TEXTURE@"), 9, Base64(png));
     WriteFileAtomically(o.output, page);
-    std::printf("%s: WebGL2 viewer of %s, %dx%d tiles (n1 = %d, n2 = %d), %zu bytes\n",
-                o.output.c_str(), o.dir.c_str(), sx, sy, h.exponent1(), h.exponent2(),
-                page.size());
+    std::printf("%s: WebGL2 viewer of %s, %dx%d tiles, %s (n1 = %d, n2 = %d), %zu bytes\n",
+                o.output.c_str(), o.dir.c_str(), sx, sy, method.c_str(), h.exponent1(),
+                h.exponent2(), page.size());
 }
 
 }  // namespace
@@ -354,10 +412,14 @@ void AddTextureViewerCommand(CLI::App& texture) {
     auto o = std::make_shared<ViewerOptions>();
     CLI::App* cmd = texture.add_subcommand(
         "viewer", "Write a self-contained WebGL2 page that pans and zooms over a corner tiling");
-    cmd->add_option("dir", o->dir, "Texture tile directory (complete set)")->required();
-    cmd->add_option("--size", o->size, "Tiling size in tiles XxY (up to the 64-bit bound)");
-    cmd->add_option("--method", o->method, "deterministic or stochastic (the page toggles: m)");
-    cmd->add_option("--seed", o->seed, "Stochastic seed");
+    cmd->add_option("dir", o->dir, "Texture tile directory (complete or pruned set)")->required();
+    cmd->add_option("--size", o->size,
+                    "Tiling size in tiles XxY (up to the 64-bit bound; semistochastic <= 4096)");
+    cmd->add_option("--method", o->method,
+                    "deterministic or stochastic (the page toggles: m), or semistochastic "
+                    "(a stored tiling; pruned sets)");
+    cmd->add_option("--rho", o->rho, "semistochastic: colour probability image (grey ramp)");
+    cmd->add_option("--seed", o->seed, "Stochastic and semi-stochastic seed");
     cmd->add_option("-o,--output", o->output, "Output .html")->required();
     cmd->callback([o] { RunViewer(*o); });
 }

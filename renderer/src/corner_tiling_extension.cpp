@@ -6,6 +6,7 @@
 
 #include "tessera/renderer/texture.h"
 #include "tessera/tiling/deterministic_coloring.h"
+#include "tessera/tiling/pruned_packing.h"
 #include "tessera/tiling/scanline_tiling.h"
 #include "tessera/tiling/semi_stochastic_coloring.h"
 #include "tessera/tiling/stochastic_coloring.h"
@@ -90,20 +91,32 @@ bool ParseCornerTilingExtension(const tinygltf::Value& ext, const std::string& b
     std::string path;
     if (!ResolveFile(packingUri, baseDir, allowFiles, "packing", &path, error)) return false;
     tiling::Packing packing;
-    tiling::PackingKind kind;
+    tiling::PackingKind kind = tiling::PackingKind::Complete;
     std::string why;
-    if (!tiling::ReadPacking(path, &packing, &why) || !tiling::ValidatePacking(packing, &kind, &why))
-        return Fail(error, "packing: " + why);
+    if (!tiling::ReadPacking(path, &packing, &why)) return Fail(error, "packing: " + why);
+    // A complete or compact packing (each tile once), else a pruned one (pruned_packing.h).
+    bool pruned = false;
+    if (!tiling::ValidatePacking(packing, &kind, &why)) {
+        tiling::PrunedPackingInfo info;
+        std::string prunedWhy;
+        if (!tiling::ValidatePrunedPacking(packing, &info, &prunedWhy) ||
+            info.excludedPairs.empty())
+            return Fail(error, "packing: " + why);
+        pruned = true;
+    }
+    const std::string kindName = pruned ? "pruned" : tiling::PackingKindName(kind);
     if (colors >= 0 && colors != packing.colors)
         return Fail(error, "colors " + std::to_string(colors) + " but the packing has " +
                                std::to_string(packing.colors));
-    if (!set.empty() && set != tiling::PackingKindName(kind))
-        return Fail(error, "set '" + set.substr(0, 20) + "' but the packing is " +
-                               tiling::PackingKindName(kind));
+    if (!set.empty() && set != kindName)
+        return Fail(error, "set '" + set.substr(0, 20) + "' but the packing is " + kindName);
     const int c = packing.colors;
     const int tx = int(size[0]), ty = int(size[1]);
     auto map = std::make_shared<tiling::TileTextureMap>();
-    if (kind == tiling::PackingKind::Compact) {
+    if (pruned && method != "semistochastic")
+        return Fail(error, "method '" + method.substr(0, 20) +
+                               "' needs a complete packing; a pruned one takes semistochastic");
+    if (!pruned && kind == tiling::PackingKind::Compact) {
         if (method != "stochastic")
             return Fail(error, "method '" + method.substr(0, 20) +
                                    "' needs a complete packing; a compact one takes stochastic");
@@ -145,8 +158,13 @@ bool ParseCornerTilingExtension(const tinygltf::Value& ext, const std::string& b
                 tiling::ColorRampGrid(grey.data(), image.width, image.height, c), size[0],
                 size[1], uint64_t(seed), &h, &why))
             return Fail(error, "rho: " + why);
-        if (!tiling::TileTextureMap::ForColorFunction(packing, h, tx, ty, map.get(), &why))
-            return Fail(error, why);
+        // On a pruned packing every tile of the tiling is checked against the packing: the
+        // rho must never let the excluded pairs meet on this X x Y tiling.
+        if (pruned ? !tiling::TileTextureMap::ForBoundedColorFunction(packing, h, tx, ty,
+                                                                       map.get(), &why)
+                   : !tiling::TileTextureMap::ForColorFunction(packing, h, tx, ty, map.get(),
+                                                               &why))
+            return Fail(error, (pruned ? "rho: " : "") + why);
     } else {
         return Fail(error, "method '" + method.substr(0, 20) +
                                "' is not deterministic, stochastic or semistochastic");

@@ -13,7 +13,9 @@
 //       "colors": C, "set": "complete"   // optional checks against the packing
 //   } }
 // Complete packings take any method (a direct colour function); compact packings take
-// "stochastic" (a stored scanline tiling, tiles X Y <= 2^24).
+// "stochastic" (a stored scanline tiling, tiles X Y <= 2^24); pruned packings
+// (tiling/pruned_packing.h) take "semistochastic", every tile of the X x Y tiling checked
+// against the packing (X Y <= 2^26), so a rho that lets an excluded pair meet is an error.
 
 #include <memory>
 #include <string>

@@ -14,7 +14,7 @@ TileSet TileSetOfPacking(const Packing& packing) {
     return set;
 }
 
-bool TileTextureMap::SetPacking(const Packing& p, std::string* error) {
+bool TileTextureMap::SetPacking(const Packing& p, bool allowDuplicates, std::string* error) {
     if (!CheckColorCount(p.colors, error)) return false;
     if (p.width < 1 || p.height < 1 || p.rows.size() != size_t(p.width) * p.height) {
         if (error) *error = "packing has an inconsistent size";
@@ -32,6 +32,7 @@ bool TileTextureMap::SetPacking(const Packing& p, std::string* error) {
                 return false;
             }
             if (position_[size_t(t)] >= 0) {
+                if (allowDuplicates) continue;  // the first copy (bottom row first) is used
                 if (error) *error = "packing holds tile " + std::to_string(t) + " twice";
                 return false;
             }
@@ -44,7 +45,7 @@ bool TileTextureMap::ForColorFunction(const Packing& completePacking, ColorFunct
                                       int tilesX, int tilesY, TileTextureMap* out,
                                       std::string* error) {
     TileTextureMap m;
-    if (!m.SetPacking(completePacking, error)) return false;
+    if (!m.SetPacking(completePacking, false, error)) return false;
     if (completePacking.TileCount() != CompleteTileCount(completePacking.colors)) {
         if (error)
             *error = "a direct colour function needs a complete packing (" +
@@ -66,7 +67,7 @@ bool TileTextureMap::ForColorFunction(const Packing& completePacking, ColorFunct
 bool TileTextureMap::ForStoredTiling(const Packing& packing, const ScanlineTiling& tiling,
                                      TileTextureMap* out, std::string* error) {
     TileTextureMap m;
-    if (!m.SetPacking(packing, error)) return false;
+    if (!m.SetPacking(packing, true, error)) return false;
     if (tiling.colors() != packing.colors) {
         if (error) *error = "tiling and packing have different colour counts";
         return false;
@@ -83,6 +84,43 @@ bool TileTextureMap::ForStoredTiling(const Packing& packing, const ScanlineTilin
     m.tilesX_ = tiling.tilesX();
     m.tilesY_ = tiling.tilesY();
     m.storedTiles_ = tiling.tiles();
+    *out = std::move(m);
+    return true;
+}
+
+bool TileTextureMap::ForBoundedColorFunction(const Packing& packing, ColorFunction h,
+                                             int tilesX, int tilesY, TileTextureMap* out,
+                                             std::string* error) {
+    TileTextureMap m;
+    if (!m.SetPacking(packing, true, error)) return false;
+    if (!h || tilesX < 1 || tilesY < 1) {
+        if (error) *error = "no colour function or an empty tiling";
+        return false;
+    }
+    if (int64_t(tilesX) * tilesY > kMaxCheckedTiles) {
+        if (error)
+            *error = "a tiling over a packing that is not complete is checked tile by tile and "
+                     "limited to 2^26 tiles; this one has " +
+                     std::to_string(int64_t(tilesX) * tilesY);
+        return false;
+    }
+    for (int y = 0; y < tilesY; ++y)
+        for (int x = 0; x < tilesX; ++x) {
+            const int64_t t = TileIndexAt(h, uint32_t(x), uint32_t(y), packing.colors);
+            if (m.position_[size_t(t)] < 0) {
+                const CornerColors c = TileCorners(t, packing.colors);
+                if (error)
+                    *error = "tile (" + std::to_string(x) + ", " + std::to_string(y) +
+                             ") of the tiling needs corners nw,sw,se,ne = " +
+                             std::to_string(c.nw()) + "," + std::to_string(c.sw()) + "," +
+                             std::to_string(c.se()) + "," + std::to_string(c.ne()) +
+                             ", which the packing does not hold";
+                return false;
+            }
+        }
+    m.h_ = std::move(h);
+    m.tilesX_ = tilesX;
+    m.tilesY_ = tilesY;
     *out = std::move(m);
     return true;
 }

@@ -6,6 +6,7 @@
 #include "tessera/tiling/color_function.h"
 #include "tessera/tiling/deterministic_coloring.h"
 #include "tessera/tiling/lattice_hash.h"
+#include "tessera/tiling/local_repetition.h"
 #include "tessera/tiling/scanline_tiling.h"
 #include "tessera/tiling/stochastic_coloring.h"
 
@@ -111,6 +112,59 @@ bool MakeTileGrid(const tiling::TileSet& set, TilingMethod method, int tx, int t
     }
     }
     return false;
+}
+
+bool MakeTileWindow(const tiling::TileSet& set, TilingMethod method, int64_t tilingX,
+                    int64_t tilingY, int64_t x0, int64_t y0, int wx, int wy, uint64_t seed,
+                    const tiling::ColorProbabilityGrid* rho, std::vector<int32_t>* grid,
+                    std::string* error) {
+    auto fail = [&](const std::string& what) {
+        if (error) *error = what;
+        return false;
+    };
+    if (wx < 1 || wy < 1 || x0 < 0 || y0 < 0 || x0 + wx > tilingX || y0 + wy > tilingY)
+        return fail("the window does not lie inside the tiling");
+    if (x0 == 0 && y0 == 0 && tilingX == wx && tilingY == wy)
+        return MakeTileGrid(set, method, wx, wy, seed, rho, grid, error);
+    if (set.size() != tiling::CompleteTileCount(set.colors) ||
+        (method != TilingMethod::Deterministic && method != TilingMethod::Stochastic))
+        return fail("a window of a larger tiling needs a direct colour function (deterministic or "
+                    "stochastic, complete set)");
+    if (x0 + wx >= (int64_t(1) << 32) || y0 + wy >= (int64_t(1) << 32))
+        return fail("the window lies beyond 2^32 - 1 lattice points");
+    grid->resize(size_t(wx) * size_t(wy));
+    auto fill = [&](const auto& h) {
+        for (int y = 0; y < wy; ++y)
+            for (int x = 0; x < wx; ++x)
+                (*grid)[size_t(y) * size_t(wx) + size_t(x)] = int32_t(tiling::TileIndexAt(
+                    h, uint32_t(x0 + x), uint32_t(y0 + y), set.colors));
+    };
+    if (method == TilingMethod::Deterministic) {
+        tiling::DeterministicColoring h;
+        if (!tiling::DeterministicColoring::Create(set.colors, tilingX, tilingY, &h, error))
+            return false;
+        fill(h);
+    } else {
+        fill(tiling::StochasticColoring(set.colors, seed));
+    }
+    return true;
+}
+
+double LatticeIdenticalNeighbors(const std::vector<int32_t>& grid, int tx, int ty, int colors) {
+    // Lattice point (x, y), y up: the sw corner of tile (x, y), the top row and right column
+    // from the last tiles' north and east corners.
+    const int64_t w = tx + 1, h = ty + 1;
+    std::vector<uint8_t> lattice(size_t(w * h));
+    for (int y = 0; y < ty; ++y)
+        for (int x = 0; x < tx; ++x) {
+            const tiling::CornerColors c =
+                tiling::TileCorners(grid[size_t(y) * size_t(tx) + size_t(x)], colors);
+            lattice[size_t(y * w + x)] = uint8_t(c.sw());
+            lattice[size_t(y * w + x + 1)] = uint8_t(c.se());
+            lattice[size_t((y + 1) * w + x)] = uint8_t(c.nw());
+            lattice[size_t((y + 1) * w + x + 1)] = uint8_t(c.ne());
+        }
+    return tiling::MeanIdenticalNeighbors(lattice.data(), w, h);
 }
 
 Image SynthesizeImage(const std::vector<Image>& tiles, int t, int tx, int ty,

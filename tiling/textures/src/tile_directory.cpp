@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tessera/textures/packing_texture.h"
+#include "tessera/tiling/pruned_packing.h"
 
 namespace tessera::textures {
 
@@ -170,7 +171,17 @@ bool ReadTileDirectory(const std::string& dir, TileDirectory* out, std::string* 
     if (info.grid.colors != info.colors)
         return fail(packingPath, "has " + std::to_string(info.grid.colors) +
                                      " colours, tiles.json says " + std::to_string(info.colors));
-    if (info.layout == "packing") {
+    const bool prunedPacking = info.layout == "packing" && info.set == "pruned";
+    if (prunedPacking) {
+        // Duplicates allowed; the distinct tiles must be the pruned set of tiles.json's pairs.
+        tiling::PrunedPackingInfo pi;
+        if (!tiling::ValidatePrunedPacking(info.grid, &pi, &why)) return fail(packingPath, why);
+        tiling::TileSet expected;
+        if (info.excludedPairs.empty() ||
+            !tiling::PrunedTileSet(info.colors, info.excludedPairs, &expected, &why) ||
+            expected.tiles != pi.set.tiles)
+            return fail(packingPath, "does not hold the pruned set of tiles.json's excludedPairs");
+    } else if (info.layout == "packing") {
         tiling::PackingKind kind;
         if (!tiling::ValidatePacking(info.grid, &kind, &why)) return fail(packingPath, why);
         if (info.set != tiling::PackingKindName(kind))
@@ -184,7 +195,10 @@ bool ReadTileDirectory(const std::string& dir, TileDirectory* out, std::string* 
     }
     r.tileSet.colors = info.colors;
     std::sort(r.tileSet.tiles.begin(), r.tileSet.tiles.end());
-    if (std::adjacent_find(r.tileSet.tiles.begin(), r.tileSet.tiles.end()) != r.tileSet.tiles.end())
+    if (prunedPacking)
+        r.tileSet.tiles.erase(std::unique(r.tileSet.tiles.begin(), r.tileSet.tiles.end()),
+                              r.tileSet.tiles.end());
+    else if (std::adjacent_find(r.tileSet.tiles.begin(), r.tileSet.tiles.end()) != r.tileSet.tiles.end())
         return fail(packingPath, "holds a tile twice");
     const std::string texPath = d + j.value("texture", std::string("tiles.png"));
     if (!ReadImageFile(texPath, &r.texture, &why)) return fail(texPath, why);

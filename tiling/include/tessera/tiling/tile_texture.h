@@ -12,7 +12,8 @@
 //
 // A direct colour function produces every one of the C^4 corner combinations, so it needs a
 // COMPLETE packing; a compact packing (2 C^3 tiles) goes with a stored scanline tiling
-// (scanline_tiling.h) made from the packing's own tile set.
+// (scanline_tiling.h) made from the packing's own tile set; a pruned packing
+// (pruned_packing.h) with a bounded tiling checked tile by tile (ForBoundedColorFunction).
 //
 // Orientation. The thesis and the packing files have y up: packing row y = 0 is the BOTTOM
 // row (the file lists rows top first, Packing::At(x, y) counts from the bottom) and tile
@@ -60,6 +61,14 @@ class TileTextureMap {
     static bool ForStoredTiling(const Packing& packing, const ScanlineTiling& tiling,
                                 TileTextureMap* out, std::string* error);
 
+    // Any packing (a pruned one, duplicates allowed: the first copy in the bottom row first
+    // is used) with a colour function that is checked on every tile of the X x Y tiling
+    // (X Y <= kMaxCheckedTiles): e.g. a semi-stochastic tiling whose rho never lets the
+    // pruned set's excluded pairs meet. Fails naming the first tile the packing lacks.
+    static constexpr int64_t kMaxCheckedTiles = int64_t(1) << 26;
+    static bool ForBoundedColorFunction(const Packing& packing, ColorFunction h, int tilesX,
+                                        int tilesY, TileTextureMap* out, std::string* error);
+
     TileTextureCoord Lookup(double t, double s, TexCoordAxis axis = TexCoordAxis::YUp) const;
 
     int tilesX() const { return tilesX_; }
@@ -67,7 +76,7 @@ class TileTextureMap {
     int32_t TileAt(int x, int y) const;  // tile index of tile (x, y), y up
 
   private:
-    bool SetPacking(const Packing& packing, std::string* error);
+    bool SetPacking(const Packing& packing, bool allowDuplicates, std::string* error);
 
     int colors_ = 0, tilesX_ = 0, tilesY_ = 0;
     int packingW_ = 0, packingH_ = 0;

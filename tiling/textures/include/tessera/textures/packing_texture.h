@@ -2,14 +2,15 @@
 // Packing textures: every texture tile of a set once in one image, laid out by a grid of tile
 // indices (a tiling::Packing, rows listed top first like the image).
 //
-//  - layout "packing": a shipped packing (data/packings/): complete or compact sets. Neighbours
-//    in the packing match toroidally, so a filtered lookup that reaches over a tile's border
-//    (bilinear, and MIP levels above 0) finds the content that a real neighbour in the tiling
-//    would show around the shared corners and edges.
-//  - layout "atlas": pruned sets (no packing exists yet): the tiles in index order on a
-//    near-square grid, unused cells black. Neighbours do not match, so lookups must be clamped
-//    to the tile (TileClampedLookup in the viewer and the filtering experiment); that costs
-//    blur-free borders at coarse MIP levels, where a tile shrinks to a few texels.
+//  - layout "packing": a shipped packing (data/packings/) for complete or compact sets, a
+//    pruned packing found by SAT for pruned sets (tiling/pruned_packing.h; a few tiles twice).
+//    Neighbours in the packing match toroidally, so a filtered lookup that reaches over a
+//    tile's border (bilinear, and MIP levels above 0) finds the content that a real neighbour
+//    in the tiling would show around the shared corners and edges.
+//  - layout "atlas": pruned sets, kept for comparison (`texture build --layout atlas`): the
+//    tiles in index order on a near-square grid, unused cells black. Neighbours do not match,
+//    so lookups must be clamped to the tile (the filtering experiment's "separate" tiles);
+//    that costs blur-free borders at coarse MIP levels, where a tile shrinks to a few texels.
 //
 // The packing texture's image has the packing's first listed row at the top, tile images
 // upright (their row 0 is the tile's north side): the orientation of tile_texture.h's

@@ -34,6 +34,20 @@ bool MakeTileGrid(const tiling::TileSet& set, TilingMethod method, int tilesX, i
                   uint64_t seed, const tiling::ColorProbabilityGrid* rho,
                   std::vector<int32_t>* grid, std::string* error);
 
+// Tiles (x0 .. x0 + wx - 1, y0 .. y0 + wy - 1) of an X x Y tiling (a window far out in a large
+// tiling, as the thesis's figures are cut-outs of much larger tilings): direct colour
+// functions (deterministic, stochastic) on complete sets; otherwise the window must be the
+// whole tiling (MakeTileGrid).
+bool MakeTileWindow(const tiling::TileSet& set, TilingMethod method, int64_t tilingX,
+                    int64_t tilingY, int64_t x0, int64_t y0, int wx, int wy, uint64_t seed,
+                    const tiling::ColorProbabilityGrid* rho, std::vector<int32_t>* grid,
+                    std::string* error);
+
+// The thesis's local-repetition measure NI (2.4 "Evaluation", tiling/local_repetition.h) of
+// a tile grid: the mean number of identically coloured 8-neighbours of its lattice points.
+double LatticeIdenticalNeighbors(const std::vector<int32_t>& grid, int tilesX, int tilesY,
+                                 int colors);
+
 // Pastes the tiles (per tile index, tileSize x tileSize) of the grid into one image.
 Image SynthesizeImage(const std::vector<Image>& tiles, int tileSize, int tilesX, int tilesY,
                       const std::vector<int32_t>& grid);

@@ -7,8 +7,10 @@
 //                     191 grey, cover patch 255), same layout: the cuts, for pictures and
 //                     seam measures
 //   dir/packing.txt   layout "packing": the packing (packing.h file format) that lays out
-//                     tiles.png; layout "atlas" (pruned sets) has its grid in tiles.json
-//                     instead ("grid": W x H tile indices, top row first, -1 = empty cell)
+//                     tiles.png (pruned sets: a pruned packing, pruned_packing.h, whose
+//                     duplicate tiles are identical copies); layout "atlas" (pruned sets, for
+//                     comparison) has its grid in tiles.json instead ("grid": W x H tile
+//                     indices, top row first, -1 = empty cell)
 // tiles.json:
 //   { "format": "tessera-texture-tiles", "version": 1, "colors": C,
 //     "set": "complete" | "compact" | "pruned", "excludedPairs": [[a, b], ...] (pruned),
