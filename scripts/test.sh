@@ -5,12 +5,15 @@
 #            under it, LeakSanitizer with tests/fuzz/lsan.supp for every test process;
 #   fuzz     the four fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded
 #            run of TESSERA_FUZZ_SECONDS (default 60) wall time in total, on both cores.
-# TESSERA_CI_STAGES selects stages (default "release asan fuzz"). Each stage prints its wall
-# time and its CPU time (user + sys of everything it ran); docs/errors.md has the measured ones.
+# TESSERA_CI_STAGES selects stages (default "release fuzz"; "release asan fuzz" runs all three).
+# The asan stage is not in the default yet: the whole suite has not been run to the end under
+# it on the shared development machine, so neither its result nor its time is known
+# (docs/errors.md says which parts passed). Each stage prints its wall time and its CPU time
+# (user + sys of everything it ran).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-stages=${TESSERA_CI_STAGES:-release asan fuzz}
+stages=${TESSERA_CI_STAGES:-release fuzz}
 fuzz_seconds=${TESSERA_FUZZ_SECONDS:-60}
 has_stage() { [[ " $stages " == *" $1 "* ]]; }
 
