@@ -9,7 +9,16 @@ function(tessera_add_gtest name)
   target_compile_definitions(${name} PRIVATE
     TESSERA_DATA_DIR="${TESSERA_DATA_DIR}" TESSERA_SCENES_DIR="${TESSERA_SCENES_DIR}")
   if(TARGET tessera)  # CLI tests run the command
-    target_compile_definitions(${name} PRIVATE TESSERA_TOOL="$<TARGET_FILE:tessera>")
+    # Only the sources that use it get the command's path, so that every other test source
+    # compiles to the same command line in the embeddable-only configuration (no command),
+    # which ccache then serves from the full build (scripts/ci-embeddable.sh).
+    foreach(_source ${ARG_SOURCES})
+      file(STRINGS ${_source} _uses REGEX "TESSERA_TOOL" LIMIT_COUNT 1)
+      if(_uses)
+        set_property(SOURCE ${_source} APPEND PROPERTY COMPILE_DEFINITIONS
+                     TESSERA_TOOL="$<TARGET_FILE:tessera>")
+      endif()
+    endforeach()
   endif()
   tessera_set_warnings(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
