@@ -82,13 +82,14 @@ if has_stage fuzz; then
   scratch=$(mktemp -d)
   trap 'rm -rf "$scratch" "$timing"' EXIT
   f=build-fuzz/tests/fuzz
+  artifacts=$PWD/build-fuzz/artifacts  # crashing, leaking or slow inputs, kept for a look
   fuzz() {  # fuzz NAME SECONDS DICTIONARY|"" SEED-FOLDERS...
     local name=$1 seconds=$2 dict=${3:+-dict=$3}
     shift 3
-    mkdir -p "$scratch/$name"
+    mkdir -p "$scratch/$name" "$artifacts"
     "$f/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 $dict \
-        "$scratch/$name" "$@" 2>"$scratch/$name.log" ||
-      { tail -50 "$scratch/$name.log"; echo "fuzz_$name: FAILED (input above)"; return 1; }
+        -artifact_prefix="$artifacts/$name-" "$scratch/$name" "$@" 2>"$scratch/$name.log" ||
+      { tail -50 "$scratch/$name.log"; echo "fuzz_$name: FAILED (the input is in $artifacts)"; return 1; }
   }
   fuzz gltf "$fuzz_seconds" tests/fuzz/gltf.dict "$f/seeds" &
   gltf_pid=$!
