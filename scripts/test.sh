@@ -5,12 +5,15 @@
 #            under it, LeakSanitizer with tests/fuzz/lsan.supp for every test process;
 #   fuzz     the four fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded
 #            run of TESSERA_FUZZ_SECONDS (default 60) wall time in total, on both cores.
-# TESSERA_CI_STAGES selects stages (default "release asan fuzz"). Each stage prints its wall
-# time and its CPU time (user + sys of everything it ran); docs/errors.md has the measured ones.
+# TESSERA_CI_STAGES selects stages (default "release fuzz"; "release asan fuzz" runs all three).
+# The asan stage is not in the default yet: the whole suite has not been run to the end under
+# it on the shared development machine, so neither its result nor its time is known
+# (docs/errors.md says which parts passed). Each stage prints its wall time and its CPU time
+# (user + sys of everything it ran).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-stages=${TESSERA_CI_STAGES:-release asan fuzz}
+stages=${TESSERA_CI_STAGES:-release fuzz}
 fuzz_seconds=${TESSERA_FUZZ_SECONDS:-60}
 has_stage() { [[ " $stages " == *" $1 "* ]]; }
 
@@ -50,11 +53,12 @@ if has_stage asan; then
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTESSERA_SANITIZE=ON \
         -DTESSERA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  # Every test process (and the tessera command the CLI tests start) inherits these.
+  # Every test process (and the tessera command the CLI tests start) inherits these. The slow
+  # unwinder (fast_unwind_on_malloc=0) gives leaks their whole stack, which lsan.supp needs.
   # samplers_embed_install is left out: it builds and installs its own release configuration,
   # the same as in the release stage, without sanitizers.
   LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1" \
+  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:fast_unwind_on_malloc=0" \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
           -E '^samplers_embed_install$'
@@ -78,13 +82,14 @@ if has_stage fuzz; then
   scratch=$(mktemp -d)
   trap 'rm -rf "$scratch" "$timing"' EXIT
   f=build-fuzz/tests/fuzz
+  artifacts=$PWD/build-fuzz/artifacts  # crashing, leaking or slow inputs, kept for a look
   fuzz() {  # fuzz NAME SECONDS DICTIONARY|"" SEED-FOLDERS...
     local name=$1 seconds=$2 dict=${3:+-dict=$3}
     shift 3
-    mkdir -p "$scratch/$name"
+    mkdir -p "$scratch/$name" "$artifacts"
     "$f/fuzz_$name" -max_total_time="$seconds" -rss_limit_mb=2048 -print_final_stats=1 $dict \
-        "$scratch/$name" "$@" 2>"$scratch/$name.log" ||
-      { tail -50 "$scratch/$name.log"; echo "fuzz_$name: FAILED (input above)"; return 1; }
+        -artifact_prefix="$artifacts/$name-" "$scratch/$name" "$@" 2>"$scratch/$name.log" ||
+      { tail -50 "$scratch/$name.log"; echo "fuzz_$name: FAILED (the input is in $artifacts)"; return 1; }
   }
   fuzz gltf "$fuzz_seconds" tests/fuzz/gltf.dict "$f/seeds" &
   gltf_pid=$!
