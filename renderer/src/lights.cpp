@@ -3,7 +3,6 @@
 #include "quiet_stderr.h"
 #include "tessera/imageio/image_io.h"
 
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
