@@ -100,13 +100,19 @@ def main():
                 if rc != want:
                     sys.exit(f"startup_timing: {k} {label}: exit {rc}, expected {want}: {err.strip()}")
         load_start = os.getloadavg()[0]
+        began = time.perf_counter()
         for i in range(opt.runs):
+            if i:  # progress line with ETA on stderr
+                left = (time.perf_counter() - began) / i * (opt.runs - i)
+                print(f"\rstartup timing: round {i + 1}/{opt.runs}, about {left:.0f} s left ",
+                      end="", file=sys.stderr, flush=True)
             order = list(binaries) if i % 2 == 0 else list(reversed(list(binaries)))
             for label, args, _ in cmds:
                 for k in order:
                     cpu, wall, _, _ = run_once(binaries[k], expand(args, k))
                     times[(label, k)][0].append(cpu)
                     times[(label, k)][1].append(wall)
+        print("\r" + " " * 60 + "\r", end="", file=sys.stderr)
         load_end = os.getloadavg()[0]
         loader = {(c[0], k): loader_figures(b, expand(c[1], k))
                   for c in cmds for k, b in binaries.items()}
