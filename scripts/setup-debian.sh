@@ -20,6 +20,9 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   # SAT solver for packings
   libcadical-dev cadical
+  # the texture viewer's test: headless Chromium with software WebGL2 (SwiftShader);
+  # 16 packages, ~123 MB download, ~392 MiB installed (docs/textures.md, "CI")
+  chromium
   # fuzzing (libFuzzer ships with clang)
   clang libclang-rt-14-dev
 )

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +21,7 @@
 #include "tessera/renderer/material.h"
 #include "tessera/tiling/deterministic_coloring.h"
 #include "tessera/tiling/packing.h"
+#include "tessera/tiling/tile_texture.h"
 
 namespace tessera::renderer {
 namespace {
@@ -176,6 +178,82 @@ TEST(CornerTiling, SemiStochasticReadsItsRhoImage) {
     for (int y = 0; y < 30; ++y)
         for (int x = 0; x < 40; ++x) seen.insert(map->TileAt(x, y));
     EXPECT_GT(seen.size(), 3u);
+}
+
+// A grey image of w x 1 pixels, 8 bit, written with OpenImageIO.
+void WriteGrey(const std::string& path, const std::vector<float>& values) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(int(values.size()), 1, 1, OIIO::TypeDesc::UINT8);
+    ASSERT_TRUE(out->open(path, spec));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data()));
+    out->close();
+}
+
+TEST(CornerTiling, PrunedPackingsTakeSemiStochasticTilingsTheyHold) {
+    // The shipped pruned packing of C = 4 without the pair 0-3 (what a left-to-right colour
+    // ramp needs), a semi-stochastic tiling over a ramp rho, and a rho with a hard step from
+    // colour 0 to colour 3, which lets the excluded pair meet.
+    nlohmann::json doc = nlohmann::json::parse(Slurp(kDemo + "corner_tiled_ground.gltf"));
+    auto& ext = doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+                   ["TESSERA_corner_tiling"];
+    const std::string tag = std::to_string(::getpid());
+    const std::string ramp = ".test-ramp-" + tag + ".png", step = ".test-step-" + tag + ".png";
+    std::vector<float> values(64);
+    for (size_t i = 0; i < values.size(); ++i) values[i] = float(i) / 63.0f;
+    WriteGrey(kDemo + ramp, values);
+    for (size_t i = 0; i < values.size(); ++i) values[i] = i < 32 ? 0.0f : 1.0f;
+    WriteGrey(kDemo + step, values);
+    ext = {{"packing", "../../data/pruned-packings/pruned_c4_0-3.txt"}, {"tiles", {24, 8}},
+           {"method", "semistochastic"}, {"rho", ramp}, {"seed", 2}, {"colors", 4},
+           {"set", "pruned"}};
+    auto load = [&](const nlohmann::json& d, Scene* scene, std::string* error) {
+        const std::string path = kDemo + ".test-pruned-" + tag + ".gltf";
+        std::ofstream(path) << d.dump();
+        const bool ok = LoadGltf(path, scene, nullptr, error);
+        std::filesystem::remove(path);
+        return ok;
+    };
+    Scene scene;
+    std::string error;
+    const bool ok = load(doc, &scene, &error);
+    tiling::Packing packing;
+    ASSERT_TRUE(tiling::ReadPacking(std::string(TESSERA_DATA_DIR) +
+                                        "/pruned-packings/pruned_c4_0-3.txt",
+                                    &packing, &error)) << error;
+    const tiling::TileSet set = tiling::TileSetOfPacking(packing);
+    EXPECT_EQ(set.size(), 146);  // M_1 for C = 4
+    if (ok) {
+        const auto& map = scene.materials[0].baseColorTexture.cornerTiling;
+        ASSERT_TRUE(map);
+        std::set<int32_t> seen;
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 24; ++x) {
+                const tiling::TileTextureCoord c =
+                    map->Lookup((x + 0.5) / 24, (y + 0.5) / 8, tiling::TexCoordAxis::YUp);
+                EXPECT_TRUE(set.Contains(c.tile));
+                EXPECT_EQ(packing.At(c.packingX, c.packingY), c.tile);
+                seen.insert(c.tile);
+            }
+        EXPECT_GT(seen.size(), 20u);
+    }
+    EXPECT_TRUE(ok) << error;
+    // The same packing with a direct colour function, and with a rho that lets 0 meet 3.
+    nlohmann::json det = doc;
+    det["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+       ["TESSERA_corner_tiling"]["method"] = "deterministic";
+    EXPECT_FALSE(load(det, &scene, &error));
+    EXPECT_NE(error.find("a pruned one takes semistochastic"), std::string::npos) << error;
+    nlohmann::json bad = doc;
+    bad["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]
+       ["TESSERA_corner_tiling"]["rho"] = step;
+    EXPECT_FALSE(load(bad, &scene, &error));
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    EXPECT_NE(error.find("material 0 'ground' baseColorTexture TESSERA_corner_tiling: rho: "),
+              std::string::npos) << error;
+    EXPECT_NE(error.find("which the packing does not hold"), std::string::npos) << error;
+    std::filesystem::remove(kDemo + ramp);
+    std::filesystem::remove(kDemo + step);
 }
 
 TEST(CornerTiling, RenderIsTheSameForAnyThreadCount) {
