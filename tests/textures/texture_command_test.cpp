@@ -16,6 +16,7 @@
 #include "tessera/textures/image.h"
 #include "tessera/textures/tile_directory.h"
 #include "tessera/tiling/deterministic_coloring.h"
+#include "tessera/tiling/pruned_packing.h"
 
 namespace {
 
@@ -57,6 +58,26 @@ class TextureCommand : public ::testing::Test {
                                "--seed 3 -o " + (dir_ / "set").string(),
                            &buildStatus_);
     }
+    // A pruned C = 4 set of 16 x 16 tiles for a left-to-right colour ramp on 7 x 5 tiles (the
+    // ramp never lets colours 0 and 3 meet: 146 tiles), in the shipped pruned packing.
+    static void BuildPrunedSet() {
+        if (prunedStatus_ >= 0) return;
+        tessera::textures::Image ramp(64, 1);
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 3; ++c) ramp.rgb[size_t(3 * x + c)] = float(x) / 63.0f;
+        std::string error;
+        if (!tessera::textures::WriteImageFile(P("ramp.png"), ramp, &error)) {
+            prunedOutput_ = error;
+            prunedStatus_ = 1;
+            return;
+        }
+        prunedOutput_ = Shell(kTool + " texture build --exemplar " + kData +
+                                  "/exemplars/stone33.png --exemplar " + kData +
+                                  "/exemplars/walnut.png --colors 4 --set pruned --rho " +
+                                  P("ramp.png") + " --size 7x5 --tile-size 16 --seed 3 -o " +
+                                  P("pruned"),
+                              &prunedStatus_);
+    }
     static void TearDownTestSuite() { fs::remove_all(dir_); }
     void SetUp() override {
         if (kTool.empty() || !fs::exists(kTool)) GTEST_SKIP() << "tessera command not built";
@@ -64,12 +85,43 @@ class TextureCommand : public ::testing::Test {
     }
     static std::string P(const std::string& name) { return (dir_ / name).string(); }
     static fs::path dir_;
-    static std::string buildOutput_;
-    static int buildStatus_;
+    static std::string buildOutput_, prunedOutput_;
+    static int buildStatus_, prunedStatus_;
 };
 fs::path TextureCommand::dir_;
-std::string TextureCommand::buildOutput_;
-int TextureCommand::buildStatus_ = -1;
+std::string TextureCommand::buildOutput_, TextureCommand::prunedOutput_;
+int TextureCommand::buildStatus_ = -1, TextureCommand::prunedStatus_ = -1;
+
+TEST_F(TextureCommand, PrunedSetsGoIntoOnePrunedPacking) {
+    BuildPrunedSet();
+    ASSERT_EQ(prunedStatus_, 0) << prunedOutput_;
+    tessera::textures::TileDirectory d;
+    std::string error;
+    ASSERT_TRUE(tessera::textures::ReadTileDirectory(P("pruned"), &d, &error)) << error;
+    EXPECT_EQ(d.info.layout, "packing");
+    ASSERT_EQ(d.info.excludedPairs.size(), 1u);
+    EXPECT_TRUE((d.info.excludedPairs[0] == tessera::tiling::ColorPair{0, 3}));
+    EXPECT_EQ(d.tileSet.size(), 146);
+    tessera::tiling::PrunedPackingInfo info;
+    ASSERT_TRUE(tessera::tiling::ValidatePrunedPacking(d.info.grid, &info, &error)) << error;
+    EXPECT_EQ(info.set.tiles, d.tileSet.tiles);
+    // Every cell of the packing texture shows its tile; a duplicate is an identical copy.
+    const int t = d.info.tileSize;
+    const auto& g = d.info.grid;
+    ASSERT_EQ(d.texture.width, g.width * t);
+    for (int r = 0; r < g.height; ++r)
+        for (int x = 0; x < g.width; ++x) {
+            const tessera::textures::Image cell = tessera::textures::Crop(d.texture, x * t, r * t, t, t);
+            EXPECT_EQ(cell.rgb, d.tiles[size_t(g.rows[size_t(r) * size_t(g.width) + size_t(x)])].rgb);
+        }
+    // The semi-stochastic synthesis over the same ramp uses only tiles of the set.
+    int status = 0;
+    const std::string out = Shell(kTool + " texture synth " + P("pruned") +
+                                      " --method semistochastic --rho " + P("ramp.png") +
+                                      " --size 7x5 --seed 4 -o " + P("pruned-synth.png"),
+                                  &status);
+    EXPECT_EQ(status, 0) << out;
+}
 
 TEST_F(TextureCommand, BuildWritesTheDirectoryAndSynthIsReproducible) {
     for (const char* f : {"tiles.json", "tiles.png", "tiles.exr", "sources.png", "packing.txt"})
@@ -154,7 +206,8 @@ TEST_F(TextureCommand, ViewerInChromiumMatchesSynthAtMipLevelZero) {
     const int w = 7 * 32, h = 5 * 32;
     const std::string url = "file://" + P("viewer.html") + "?x=0&y=0&scale=1&hud=0&w=" +
                             std::to_string(w) + "&h=" + std::to_string(h);
-    const std::string common = chromium + " --headless=new --no-sandbox --disable-gpu-sandbox "
+    // A hung browser fails the test after 3 minutes instead of stalling CI.
+    const std::string common = "timeout 180 " + chromium + " --headless=new --no-sandbox --disable-gpu-sandbox "
                                "--use-angle=swiftshader --enable-unsafe-swiftshader "
                                "--force-color-profile=srgb --hide-scrollbars "
                                "--user-data-dir=" + P("chromium-profile") + " ";
@@ -204,6 +257,33 @@ TEST_F(TextureCommand, ViewerInChromiumMatchesSynthAtMipLevelZero) {
     Compare(far, expect, &maxDiff, &meanDiff);
     EXPECT_LE(maxDiff, 2.01) << "far view: max |difference| in 8-bit levels";
     EXPECT_LT(meanDiff, 0.1) << "far view: mean |difference| in 8-bit levels";
+
+    // A semi-stochastic tiling of the pruned set in its pruned packing (a stored tiling in the
+    // page) against `texture synth` of the same tiling.
+    BuildPrunedSet();
+    ASSERT_EQ(prunedStatus_, 0) << prunedOutput_;
+    const std::string rhoArgs = " --method semistochastic --rho " + P("ramp.png") + " --size 7x5 --seed 4 ";
+    out = Shell(kTool + " texture synth " + P("pruned") + rhoArgs + "-o " + P("psynth.png"), &status);
+    ASSERT_EQ(status, 0) << out;
+    out = Shell(kTool + " texture viewer " + P("pruned") + rhoArgs + "-o " + P("pruned.html"), &status);
+    ASSERT_EQ(status, 0) << out;
+    const int pw = 7 * 16, ph = 5 * 16;
+    // A fresh profile (a third run in one profile hung once on the loaded build machine).
+    out = Shell(common + "--user-data-dir=" + P("chromium-profile-2") + " --window-size=" +
+                    std::to_string(pw) + "," + std::to_string(ph) +
+                    " --screenshot=" + P("pshot.png") + " --virtual-time-budget=20000 'file://" +
+                    P("pruned.html") + "?x=0&y=0&scale=1&hud=0&w=" + std::to_string(pw) +
+                    "&h=" + std::to_string(ph) + "'",
+                &status);
+    ASSERT_EQ(status, 0) << out;
+    tessera::textures::Image pshot, psynth;
+    ASSERT_TRUE(tessera::textures::ReadImageFile(P("pshot.png"), &pshot, &error)) << error;
+    ASSERT_TRUE(tessera::textures::ReadImageFile(P("psynth.png"), &psynth, &error)) << error;
+    ASSERT_EQ(pshot.width, psynth.width);
+    ASSERT_EQ(pshot.height, psynth.height);
+    Compare(pshot, psynth, &maxDiff, &meanDiff);
+    EXPECT_LE(maxDiff, 2.01) << "pruned view: max |difference| in 8-bit levels";
+    EXPECT_LT(meanDiff, 0.1) << "pruned view: mean |difference| in 8-bit levels";
 }
 
 }  // namespace
