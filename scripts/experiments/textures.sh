@@ -26,7 +26,11 @@ for C in 2 3 4; do
         -o "$O/stone-c$C-$method.png" > /dev/null
     log "-- $method, 20 x 20 tiles"
     "$T" texture synth "$O/stone_c$C" --method $method --size 20x20 --seed 1 --measure \
-        -o "$O/stone-c$C-$method-20.png" | tail -2 | tee -a "$M"
+        -o "$O/stone-c$C-$method-20.png" | tail -3 | tee -a "$M"
+    log "-- $method, 20 x 20 window at (123456, 654321) of a 10^6 x 10^6 tiling"
+    "$T" texture synth "$O/stone_c$C" --method $method --size 20x20 --seed 1 --measure \
+        --tiling 1000000x1000000 --origin 123456,654321 \
+        -o "$O/stone-c$C-$method-window.png" | tail -3 | tee -a "$M"
   done
 done
 oiiotool "$O/stone-c2-stochastic.png" "$O/stone-c2-deterministic.png" --mosaic 2x1 \
@@ -77,6 +81,18 @@ oiiotool "$O/figure-3.6-ramp-pruned.png" --quality 88 -o "$I/figure-3.6-ramp-pru
 for d in ramp_pruned ramp_complete; do
   log "memory $d: $(python3 -c "import json,sys; j=json.load(open('$O/$d/tiles.json')); t=j['tileSize']; print(j['tiles'], 'tiles,', j['width'], 'x', j['height'], 'layout =', j['width']*t, 'x', j['height']*t, 'texels =', round(j['width']*t*j['height']*t*3/1024), 'KiB RGB8 (x 4/3 with MIP levels)')")"
 done
+
+# 4b. Filtering of pruned packings (semi-stochastic ramp tilings): the ramp's pruned set, the
+#     same exemplars' complete set, and a stationary pruned set of stone33 (docs/textures.md,
+#     "Layouts and the pruned-set packing"), each against separately stored tiles.
+"$T" texture build --exemplar $E/stone33.png --colors 4 --set pruned --pairs 0-3 \
+    --tile-size 48 --seed 1 -o "$O/stone_pruned" | tee -a "$M"
+for d in ramp_pruned ramp_complete stone_pruned; do
+  log "== filtering $d, semi-stochastic ramp, 320 x 180, 256-sample reference"
+  "$T" texture filtering "$O/$d" --rho "$O/rho-ramp.png" --res 320x180 --ref-spp 256 \
+      -o "$O/filtering-$d" | tee -a "$M"
+done
+python3 scripts/experiments/deterministic_repetition.py | tee -a "$M"
 
 # 5. The C = 4 complete build time (64 x 64 tiles), as the build prints it.
 log "== build time, C = 4 complete, 64 x 64 tiles (see the stone_c4 line above)"
