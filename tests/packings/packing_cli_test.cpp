@@ -166,6 +166,34 @@ TEST_F(PackingCli, CheckAcceptsEveryShippedFile) {
     EXPECT_EQ(size_t(std::count(r.out.begin(), r.out.end(), '\n')), size_t(count)) << r.out;
 }
 
+// Pruned sets (tiling/pruned_packing.h): the SAT search over shapes of least area rebuilds the
+// shipped C = 3 file (8 x 4, 7 x 5, 6 x 6 are unsatisfiable), check names what it holds, and
+// the shipped pruned packings validate.
+TEST_F(PackingCli, SatRebuildsTheShippedPrunedPacking) {
+    const std::string out = Path("pruned.txt");
+    RunResult r = Tessera("tiling pack --colors 3 --set pruned --pairs 0-2 --method sat -o " + out);
+    ASSERT_EQ(r.status, 0) << r.out;
+    const std::string shipped = std::string(TESSERA_DATA_DIR) + "/pruned-packings/pruned_c3_0-2.txt";
+    EXPECT_EQ(MustRead(out).rows, MustRead(shipped).rows);
+    RunResult check = Tessera("tiling check " + out + " " + std::string(TESSERA_DATA_DIR) +
+                              "/pruned-packings/pruned_c4_0-3.txt");
+    EXPECT_EQ(check.status, 0) << check.out;
+    EXPECT_NE(check.out.find("valid pruned packing (31 tiles without the pairs 0-2, 9 twice) over "
+                             "C = 3 colours, 8 x 5"), std::string::npos) << check.out;
+    EXPECT_NE(check.out.find("valid pruned packing (146 tiles without the pairs 0-3, 34 twice)"),
+              std::string::npos) << check.out;
+    std::filesystem::remove(out);
+    ExpectError("tiling pack --colors 3 --set pruned --method sat", "--pairs: a pruned set needs");
+    ExpectError("tiling pack --colors 3 --set pruned --pairs 0-2 --method search",
+                "a pruned set is packed by sat");
+    ExpectError("tiling pack --colors 3 --set pruned --pairs 0-2 --method sat --size 6x5",
+                "does not hold the 31 tiles");
+    ExpectError("tiling pack --colors 3 --set pruned --pairs 0-2 --method sat --size 8x4",
+                "no pruned packing of size 8x4 exists");
+    ExpectError("tiling pack --colors 3 --set complete --pairs 0-2 --method sat",
+                "--pairs: only for --set pruned");
+}
+
 TEST_F(PackingCli, BadColourCounts) {
     ExpectError("tiling pack --colors 1 --set complete --method construct",
                 "--colors: must be at least 2");
