@@ -1,10 +1,20 @@
 # Unit tests (gtest, one executable per library area), CLI tests, regression renders, fuzzers.
 
+# The film-wide point sets of the untiled reference samplers (samplers/film_point_sets.cpp),
+# linked into every test that uses the samplers.
+add_library(tessera_test_film_points OBJECT samplers/film_point_sets.cpp)
+target_link_libraries(tessera_test_film_points PRIVATE tessera::samplers)
+target_compile_definitions(tessera_test_film_points PRIVATE
+  TESSERA_FILM_POINTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/samplers/data")
+
 # tessera_add_gtest(NAME SOURCES... LIBS libs...): a gtest executable whose tests CTest runs
 # one by one. Tests find project data through TESSERA_DATA_DIR / TESSERA_SCENES_DIR.
 function(tessera_add_gtest name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  if("${ARG_LIBS}" MATCHES "samplers|renderer")
+    target_link_libraries(${name} PRIVATE tessera_test_film_points)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     TESSERA_DATA_DIR="${TESSERA_DATA_DIR}" TESSERA_SCENES_DIR="${TESSERA_SCENES_DIR}")

@@ -14,7 +14,7 @@ target_link_libraries(tessera_tool_support PUBLIC OpenImageIO::OpenImageIO CLI11
 tessera_set_warnings(tessera_tool_support)
 
 set(TESSERA_TOOL_SOURCES main.cpp tiling_command.cpp packing_command.cpp samplers_command.cpp
-                         mse_command.cpp)
+                         mse_command.cpp film_point_cache.cpp)
 set(TESSERA_TOOL_LIBS tessera_tool_support tessera::tiling tessera::samplers CLI11::CLI11)
 set(TESSERA_TOOL_DEFS "")
 # CaDiCaL (Debian libcadical-dev, no CMake config) for `tessera tiling pack --method sat`.
@@ -34,6 +34,7 @@ if(TARGET tessera::pointsets)
   tessera_optional_command(points_command.cpp TESSERA_HAVE_POINTS_COMMAND)
   tessera_optional_command(tileset_command.cpp TESSERA_HAVE_TILESET_COMMAND)
   list(APPEND TESSERA_TOOL_LIBS tessera::pointsets)
+  list(APPEND TESSERA_TOOL_DEFS TESSERA_HAVE_POINTSETS=1)
 endif()
 if(TARGET tessera::textures)
   tessera_optional_command(texture_command.cpp TESSERA_HAVE_TEXTURE_COMMAND)

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <new>
 
+#include "film_point_cache.h"
 #include "cli_parse.h"
 #include "commands.h"
 #include "file_output.h"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
 
     using namespace tessera::tools;
     AddMemoryLimitOption(app);
+    InstallFilmPointSetProvider("");  // --sampler fpo/ccvt: film-wide sets built and cached
 #ifdef TESSERA_HAVE_RENDER_COMMAND
     AddRenderCommand(app);
 #endif

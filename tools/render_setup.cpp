@@ -8,6 +8,7 @@
 
 #include "cli_parse.h"
 #include "commands.h"
+#include "film_point_cache.h"
 #include "limits.h"
 #include "messages.h"
 #include "tessera/renderer/camera_setup.h"
@@ -87,6 +88,9 @@ void AddRenderFlags(CLI::App* cmd, RenderFlags* o) {
     cmd->add_option("--pixel-sampler", o->pixelSampler,
                     "Sampler of the image plane only (positions and samples per pixel; " +
                         samplerNames + "); --sampler then supplies every other dimension");
+    cmd->add_option("--point-cache", o->pointCache,
+                    "Directory of the cached film-wide point sets of --sampler fpo/ccvt (default "
+                    "$TESSERA_CACHE_DIR, $XDG_CACHE_HOME/tessera or ~/.cache/tessera)");
     cmd->add_option("--splits", o->splits,
                     "direct, ao: integrator samples per camera sample (trajectory splitting)");
     cmd->add_option("--split-mode", o->splitMode,
@@ -254,6 +258,7 @@ std::unique_ptr<samplers::Sampler> MakeSampler(const RenderFlags& flags, const s
     samplerOptions.seed = seed;
     samplerOptions.resolution = res;
     samplerOptions.parameters = flags.samplerOptions;
+    if (!flags.pointCache.empty()) InstallFilmPointSetProvider(flags.pointCache);
     std::string error;
     std::unique_ptr<samplers::Sampler> sampler =
         samplers::CreateSampler(name, samplerOptions, &error);

@@ -42,6 +42,7 @@ struct RenderFlags {
     float fov = 0.0f;                          // --fov DEG; 0: the camera's own
     std::string pixelSampler;                  // empty: --sampler's own image plane
     std::vector<std::string> samplerOptions;   // --sampler-option K=V
+    std::string pointCache;                    // --point-cache DIR (film-wide fpo/ccvt sets)
     int splits = 1;
     std::string splitMode = "partition";
 };

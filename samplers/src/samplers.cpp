@@ -13,9 +13,12 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "sampler_base.h"
+#include "dart_sampler.h"
+#include "pmj02bn_sampler.h"
 #include "tiled_samplers.h"
 #include "tessera/samplers/hash.h"
 #include "tessera/samplers/low_discrepancy.h"
@@ -484,30 +487,37 @@ std::unique_ptr<Sampler> Make(const SamplerOptions& o, const Parameters&, std::s
 const std::vector<Entry>& Table() {
     static const std::vector<Entry> table = {
         {{"sobol", "Owen-scrambled (0,2)-sequence per dimension pair, shuffled per pixel "
-                   "(pbrt's PaddedSobol); default", {}},
+                   "(pbrt's PaddedSobol); default", {}, ""},
          false, Make<SobolSampler>},
         {{"zsobol", "one Owen-scrambled Sobol sequence over the image in Morton order, "
-                    "base-4 digit permutations (pbrt's ZSobol)", {}},
+                    "base-4 digit permutations (pbrt's ZSobol)", {}, ""},
          true, Make<ZSobolSampler>},
         {{"halton", "one Halton sequence over the image (pbrt's pixel scaling), random digit "
-                    "permutations", {}},
+                    "permutations", {}, ""},
          true, Make<HaltonSampler>},
         {{"stratified", "jittered strata per pixel (nx*ny = spp, 1D: spp strata), shuffled per "
-                        "pixel and dimension", {}},
+                        "pixel and dimension", {}, ""},
          false, Make<StratifiedSampler>},
         {{"cmj", "Kensler's correlated multi-jittered sampling per pixel and dimension pair "
-                 "(Mitsuba's multijitter)", {}},
+                 "(Mitsuba's multijitter)", {}, ""},
          false, Make<CmjSampler>},
+        {{"pmj02bn", "progressive multi-jittered (0,2) sequences with blue-noise selection "
+                     "(Christensen et al. 2018; pbrt's PMJ02BN): image plane over tiles of pixels, "
+                     "digitally shifted", {}, ""},
+         false,
+         [](const SamplerOptions& o, const Parameters&, std::string* e) {
+             return CreatePmj02bnSampler(o, e);
+         }},
         {{"independent", "uniform random values, independent per pixel, sample and dimension",
-          {}},
+          {}, ""},
          false, Make<IndependentSampler>},
         {{"global-jitter", "jittered strata over the whole image plane, across pixel borders: "
-                           "samples per pixel vary", {}},
+                           "samples per pixel vary", {}, ""},
          true, Make<GlobalJitterSampler>},
         {{"fpo-tiled", "image plane: one corner tiling of FPO tiles over the film (spp per pixel "
                        "on average); further dimensions: per-pixel toroidal tiled sets, "
                        "Cranley-Patterson rotated (thesis 5.3, 5.4)",
-          TiledSamplerOptions(TileSetMethod::Fpo)},
+          TiledSamplerOptions(TileSetMethod::Fpo), ""},
          true,
          [](const SamplerOptions& o, const Parameters& p, std::string* e) {
              return CreateTiledSampler(TileSetMethod::Fpo, o, p, e);
@@ -520,7 +530,7 @@ const std::vector<Entry>& Table() {
                                      [](const SamplerOptionInfo& i) { return i.key == "tiling"; }),
                       o.end());
               return o;
-          }()},
+          }(), ""},
          true,
          [](const SamplerOptions& o, const Parameters& p, std::string* e) {
              Parameters q = p;
@@ -529,11 +539,29 @@ const std::vector<Entry>& Table() {
          }},
         {{"ccvt-tiled", "as fpo-tiled, but the further dimensions from capacity-constrained "
                         "(CCVT) tiles (the thesis's 5.4)",
-          TiledSamplerOptions(TileSetMethod::Ccvt)},
+          TiledSamplerOptions(TileSetMethod::Ccvt), ""},
          true,
          [](const SamplerOptions& o, const Parameters& p, std::string* e) {
              return CreateTiledSampler(TileSetMethod::Ccvt, o, p, e);
          }},
+        {{"fpo", "untiled reference: one FPO set over the whole film (points=FILE, built and "
+                 "cached by the tool), further dimensions as fpo-tiled (Fig. 5.13)",
+          FilmWideSamplerOptions(TileSetMethod::Fpo), "fpo"},
+         true,
+         [](const SamplerOptions& o, const Parameters& p, std::string* e) {
+             return CreateFilmWideSampler(TileSetMethod::Fpo, o, p, e);
+         }},
+        {{"ccvt", "untiled reference: one capacity-constrained set over the whole film "
+                  "(points=FILE, built and cached by the tool), further dimensions as ccvt-tiled",
+          FilmWideSamplerOptions(TileSetMethod::Ccvt), "ccvt"},
+         true,
+         [](const SamplerOptions& o, const Parameters& p, std::string* e) {
+             return CreateFilmWideSampler(TileSetMethod::Ccvt, o, p, e);
+         }},
+        {{"dart", "dart throwing (Poisson disk, relative radius 0.75): one set over the whole "
+                  "film, per-pixel toroidal dart sets Cranley-Patterson rotated for the rest",
+          DartSamplerOptions(), ""},
+         true, CreateDartSampler},
     };
     return table;
 }
@@ -624,6 +652,41 @@ std::unique_ptr<Sampler> CreateSampler(const std::string& spec, const SamplerOpt
         return fail("halton: film resolution x samples per pixel too large for a 64-bit index");
     return entry->create(options, parameters, error);
 }
+
+namespace {
+// Function-local statics: a provider may be installed from another translation unit's static
+// initialiser, before this one's globals would be constructed.
+std::mutex& ProviderMutex() {
+    static std::mutex m;
+    return m;
+}
+FilmPointSetProvider& Provider() {
+    static FilmPointSetProvider p;
+    return p;
+}
+}  // namespace
+
+void SetFilmPointSetProvider(FilmPointSetProvider p) {
+    std::lock_guard<std::mutex> lock(ProviderMutex());
+    Provider() = std::move(p);
+}
+
+namespace detail {
+std::string ProvideFilmPointSet(const std::string& method, uint64_t count, uint64_t seed,
+                                std::string* error) {
+    FilmPointSetProvider p;
+    {
+        std::lock_guard<std::mutex> lock(ProviderMutex());
+        p = Provider();
+    }
+    if (!p) {
+        *error = "needs points=FILE, a film-wide " + method +
+                 " point set (the tessera tool builds and caches one)";
+        return "";
+    }
+    return p(method, count, seed, error);
+}
+}  // namespace detail
 
 std::unique_ptr<Sampler> CombineSamplers(std::unique_ptr<Sampler> pixel,
                                          std::unique_ptr<Sampler> rest) {

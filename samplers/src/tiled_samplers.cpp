@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "sampler_base.h"
+#include "tessera/samplers/film_point_set.h"
 #include "tessera/samplers/post_process.h"
 #include "tessera/samplers/tiled_sampler.h"
 #include "tiled_samplers.h"
@@ -52,6 +53,25 @@ bool TileTable::Build(const PointTileSet& set, const std::string& name, std::str
             return false;
         }
         std::copy(tile->points.begin(), tile->points.end(), points_.begin() + i * nt);
+    }
+    // Partitions: per size K, every tile's point indices grouped by subset (rank order inside).
+    partitionSizes_ = set.Header().partitionSizes;
+    subsets_.assign(partitionSizes_.size(), std::vector<uint16_t>(static_cast<size_t>(count * nt)));
+    for (size_t j = 0; j < partitionSizes_.size(); ++j) {
+        const int k = partitionSizes_[j];
+        for (int64_t i = 0; i < count; ++i) {
+            const PointTile* tile = set.Tile(i);
+            if (tile->partitions.size() != partitionSizes_.size()) {
+                *error = name + ": tile " + std::to_string(i) + " lacks its partitions";
+                return false;
+            }
+            std::vector<int> fill(static_cast<size_t>(nt / k), 0);
+            for (int q = 0; q < nt; ++q) {
+                const int sub = tile->partitions[j][size_t(q)];
+                subsets_[j][size_t(i * nt + int64_t(sub) * k + fill[size_t(sub)]++)] =
+                    static_cast<uint16_t>(q);
+            }
+        }
     }
     return true;
 }
@@ -164,6 +184,11 @@ Point2d ToroidalTiledSet::Point(int j) const {
         u = cell % static_cast<uint32_t>(a_);
         v = cell / static_cast<uint32_t>(a_);
     }
+    const Point2d& p = table_->Points(TileAt(u, v))[rank];
+    return Place(u, v, p);
+}
+
+int64_t ToroidalTiledSet::TileAt(uint32_t u, uint32_t v) const {
     // Corner colours on the periodic a x a lattice (one mix per lattice point; the colour from
     // the top bits by multiply-shift, no division).
     const uint64_t c = static_cast<uint64_t>(table_->Colors());
@@ -173,15 +198,15 @@ Point2d ToroidalTiledSet::Point(int j) const {
         const uint64_t h = MixBits(key_ + kGolden * (uint64_t(x) + 1) + kGolden2 * (uint64_t(y) + 1));
         return static_cast<int>(((h >> 32) * c) >> 32);
     };
-    int64_t index;
     if (a_ == 1) {
         const int k = color(0, 0);  // one lattice point: the tile (k, k, k, k)
-        index = tiling::TileIndex(k, k, k, k, int(c));
-    } else {
-        index = tiling::TileIndex(color(u, v + 1), color(u, v), color(u + 1, v),
-                                  color(u + 1, v + 1), int(c));
+        return tiling::TileIndex(k, k, k, k, int(c));
     }
-    const Point2d& p = table_->Points(index)[rank];
+    return tiling::TileIndex(color(u, v + 1), color(u, v), color(u + 1, v), color(u + 1, v + 1),
+                             int(c));
+}
+
+Point2d ToroidalTiledSet::Place(uint32_t u, uint32_t v, Point2d p) const {
     double x = (u + p.x) * inverseA_ + shiftX_, y = (v + p.y) * inverseA_ + shiftY_;
     x = x >= 1 ? x - 1 : x;  // both terms lie in [0, 1): one wrap at most
     y = y >= 1 ? y - 1 : y;
@@ -193,20 +218,24 @@ namespace {
 // ---- the sampler ----------------------------------------------------------------------------
 class TiledSampler final : public SamplerBase<TiledSampler> {
   public:
+    // The image plane is `film` (a corner tiling) unless `filmSet` is given (the untiled
+    // references fpo and ccvt: one precomputed set over the film).
     TiledSampler(const SamplerOptions& o, std::string name, FilmTiling film,
+                 std::shared_ptr<const FilmPointSet> filmSet,
                  std::vector<std::shared_ptr<const TileTable>> integration, bool latinize)
         : SamplerBase(o),
           name_(std::move(name)),
           film_(std::move(film)),
+          filmSet_(std::move(filmSet)),
           integration_(std::move(integration)),
           latinize_(latinize) {}
     std::string Name() const override { return name_; }
 
-    int SamplesInPixel(Point2i pixel) const override { return film_.PixelPoints(pixel, nullptr); }
+    int SamplesInPixel(Point2i pixel) const override { return ImagePoints(pixel, nullptr); }
     void OnStartPixelSample() {
         if (!cacheValid_ || !(pixel_ == cachedPixel_)) {
             cachedPoints_.clear();
-            film_.PixelPoints(pixel_, &cachedPoints_);
+            ImagePoints(pixel_, &cachedPoints_);
             cachedPixel_ = pixel_;
             cacheValid_ = true;
             latinSets_.clear();
@@ -238,10 +267,17 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
             const std::vector<Point2d>& set = LatinSet(d, m, h);
             return ToFloat2(set[j]);
         }
+        if (Split(d) && splitMode_ == SplitMode::Partitioned) {
+            const PartitionPlan plan = PlanFor(n, splits_);
+            if (plan.table) return ToFloat2(PartitionPoint(plan, h, i, split_));
+        }
         return ToFloat2(ToroidalTiledSet(SetFor(m), m, h).Point(j));
     }
 
   private:
+    int ImagePoints(Point2i pixel, std::vector<Point2f>* out) const {
+        return filmSet_ ? filmSet_->PixelPoints(pixel, out) : film_.PixelPoints(pixel, out);
+    }
     int Count() const { return PixelCount(std::max<int>(static_cast<int>(cachedPoints_.size()), 1)); }
     static Point2f ToFloat2(Point2d p) {
         return {std::min(static_cast<float>(p.x), kOneMinusEpsilonF),
@@ -263,6 +299,7 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
 
     std::string name_;
     FilmTiling film_;
+    std::shared_ptr<const FilmPointSet> filmSet_;
     // The tile set a set of m points is made from: the one whose smallest square lattice
     // covering m points wastes least (a^2 nt - m smallest), ties to the larger nt (fewer,
     // larger tiles). Measured (docs/samplers-tiled.md): whole tiles integrate far better than
@@ -282,8 +319,72 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
         }
         return *best;
     }
+    // Trajectory splitting with the tile sets' partitions (thesis A.2): the pixel's n image
+    // samples, K integrator samples each, draw on a x a whole tiles (a^2 divides K) whose
+    // stored partition into subsets of K' = K / a^2 points has at least n subsets per tile
+    // (K' = 1: single points, by rank). Image sample i (permuted) takes subset s_t(i) of every
+    // tile t, so its K points are K' well-distributed points in each of the a^2 tiles spread
+    // over the torus; the union of all image samples is whole subsets of every tile (all of
+    // the tiles' points when n K = a^2 nt). Of the possible plans the one wasting least
+    // (a^2 nt - n K), ties to the larger nt; no plan (K' not stored): the ranked-prefix blocks.
+    struct PartitionPlan {
+        const TileTable* table = nullptr;
+        int a = 1, partition = -1, subsetSize = 1;  // partition -1: K' = 1
+    };
+    PartitionPlan PlanFor(int n, int k) const {
+        if (planValid_ && planN_ == n && planK_ == k) return plan_;
+        PartitionPlan best;
+        int64_t bestWaste = 0;
+        for (const auto& t : integration_) {
+            const int nt = t->PointsPerTile();
+            for (int a = 1; a * a <= k; ++a) {
+                if (k % (a * a) != 0) continue;
+                const int kk = k / (a * a);
+                int partition = -1;
+                if (kk > 1) {
+                    const std::vector<int>& sizes = t->PartitionSizes();
+                    for (size_t q = 0; q < sizes.size(); ++q)
+                        if (sizes[q] == kk) partition = static_cast<int>(q);
+                    if (partition < 0) continue;
+                }
+                if (int64_t(nt) / kk < n) continue;  // fewer subsets per tile than samples
+                const int64_t waste = int64_t(a) * a * nt - int64_t(n) * k;
+                if (!best.table || waste < bestWaste ||
+                    (waste == bestWaste && nt > best.table->PointsPerTile())) {
+                    best = {t.get(), a, partition, kk};
+                    bestWaste = waste;
+                }
+            }
+        }
+        planValid_ = true;
+        planN_ = n;
+        planK_ = k;
+        plan_ = best;
+        return best;
+    }
+    // Integrator sample `split` of image sample i (its permuted index) under `plan`.
+    Point2d PartitionPoint(const PartitionPlan& plan, uint64_t h, int i, int split) const {
+        const int a2 = plan.a * plan.a, nt = plan.table->PointsPerTile();
+        ToroidalTiledSet set(*plan.table, a2 * nt, h);
+        const int t = split % a2, q = split / a2;
+        const uint32_t u = static_cast<uint32_t>(t % plan.a), v = static_cast<uint32_t>(t / plan.a);
+        const int64_t tile = set.TileAt(u, v);
+        int point;
+        if (plan.partition < 0) {
+            point = i;  // single points: rank i, so the union is every tile's ranked prefix
+        } else {
+            const uint32_t subsets = static_cast<uint32_t>(nt / plan.subsetSize);
+            const int s = static_cast<int>(PermutationElement(
+                static_cast<uint32_t>(i), subsets, static_cast<uint32_t>(MixBits(h + uint64_t(t) + 1))));
+            point = plan.table->Subset(tile, plan.partition, s)[q];
+        }
+        return set.Place(u, v, plan.table->Points(tile)[point]);
+    }
     std::vector<std::shared_ptr<const TileTable>> integration_;
     bool latinize_;
+    mutable bool planValid_ = false;  // the last plan (per clone)
+    mutable int planN_ = 0, planK_ = 0;
+    mutable PartitionPlan plan_;
     bool cacheValid_ = false;
     Point2i cachedPixel_;
     std::vector<Point2f> cachedPoints_;
@@ -382,8 +483,71 @@ std::unique_ptr<Sampler> CreateTiledSampler(TileSetMethod method, const SamplerO
         *error = "sampler '" + name + "': " + *error;
         return nullptr;
     }
-    return std::make_unique<TiledSampler>(o, name, std::move(film), std::move(integration),
-                                          latinize);
+    return std::make_unique<TiledSampler>(o, name, std::move(film), nullptr,
+                                          std::move(integration), latinize);
+}
+
+std::vector<SamplerOptionInfo> FilmWideSamplerOptions(TileSetMethod method) {
+    std::vector<SamplerOptionInfo> options = {
+        {"points", "FILE (default: built and cached by the tessera tool)",
+         std::string("the film-wide ") + (method == TileSetMethod::Fpo ? "FPO" : "CCVT") +
+             " point set: a periodic unit-square set of W H spp points (max(W,H)^2 spp for a "
+             "non-square film)"}};
+    for (const SamplerOptionInfo& i : TiledSamplerOptions(method))
+        if (i.key == "tileset" || i.key == "latinize") options.push_back(i);
+    return options;
+}
+
+std::unique_ptr<Sampler> CreateFilmWideSampler(TileSetMethod method, const SamplerOptions& o,
+                                               const Parameters& p, std::string* error) {
+    const std::string name = method == TileSetMethod::Fpo ? "fpo" : "ccvt";
+    // Without points=FILE: the provider's set for a square of L = max(W, H) pixels.
+    std::string pointFile;
+    if (auto it = p.find("points"); it != p.end()) {
+        pointFile = it->second;
+    } else {
+        const uint64_t side = uint64_t(std::max(o.resolution.x, o.resolution.y));
+        pointFile = ProvideFilmPointSet(name, side * side * uint64_t(o.samplesPerPixel), o.seed, error);
+        if (pointFile.empty()) {
+            *error = "sampler '" + name + "': " + *error;
+            return nullptr;
+        }
+    }
+    // The further dimensions exactly as the tiled samplers'.
+    Parameters rest;
+    for (const char* key : {"tileset", "latinize"})
+        if (p.count(key)) rest[key] = p.at(key);
+    std::vector<Point2d> unit;
+    if (!ReadPointFile(pointFile, &unit, error)) return nullptr;
+    // The set spans a square of side sqrt(M / spp) pixels (spp per pixel), shifted as a whole
+    // by a seeded offset (so seeds decorrelate renders and every point is uniform).
+    const double side = std::sqrt(double(unit.size()) / o.samplesPerPixel);
+    const uint64_t h = Hash(o.seed, 0x66696c6du);
+    auto film = std::make_shared<FilmPointSet>();
+    film->BuildFromUnitSquare(unit, side, {HashToDouble(h) * side, HashToDouble(MixBits(h)) * side},
+                              o.resolution);
+    const std::string dir = ShippedTileSetDirectory() + "/";
+    std::string defaultSets;
+    for (const std::string& f : DefaultTileSetFiles(method))
+        defaultSets += (defaultSets.empty() ? "" : "+") + dir + f;
+    const std::string setPath = rest.count("tileset") ? rest["tileset"] : defaultSets;
+    bool latinize = false;
+    if (rest.count("latinize") && !ParseOnOff(rest["latinize"], &latinize)) {
+        *error = "sampler '" + name + "': latinize=" + rest["latinize"] + ": expected on or off";
+        return nullptr;
+    }
+    std::vector<std::shared_ptr<const TileTable>> integration;
+    for (size_t start = 0; start <= setPath.size();) {
+        const size_t plus = setPath.find('+', start);
+        const std::string path = setPath.substr(start, plus == std::string::npos ? plus : plus - start);
+        auto table = LoadTileTable(path, error);
+        if (!table) return nullptr;
+        integration.push_back(std::move(table));
+        if (plus == std::string::npos) break;
+        start = plus + 1;
+    }
+    return std::make_unique<TiledSampler>(o, name, FilmTiling(), std::move(film),
+                                          std::move(integration), latinize);
 }
 
 }  // namespace detail

@@ -23,4 +23,14 @@ std::vector<std::string> DefaultTileSetFiles(TileSetMethod method);
 std::unique_ptr<Sampler> CreateTiledSampler(TileSetMethod method, const SamplerOptions& options,
                                             const Parameters& parameters, std::string* error);
 
+// The registry's film-wide point-set provider (registry.h): a path, or "" and *error.
+std::string ProvideFilmPointSet(const std::string& method, uint64_t count, uint64_t seed,
+                                std::string* error);
+
+// The untiled references `fpo` and `ccvt`: the image plane from a film-wide point file
+// (option points=FILE), every further dimension as the tiled samplers.
+std::vector<SamplerOptionInfo> FilmWideSamplerOptions(TileSetMethod method);
+std::unique_ptr<Sampler> CreateFilmWideSampler(TileSetMethod method, const SamplerOptions& options,
+                                               const Parameters& parameters, std::string* error);
+
 }  // namespace tessera::samplers::detail

@@ -270,8 +270,14 @@ TEST_P(EverySampler, UniformHistograms) {
     // values the tiles' points have modulo the pixel grid (uniform over seeds, through the
     // seeded shift: AnalyticIntegrands.FilmWideImagePlaneEstimatorUnbiased), so the
     // per-render offset histograms do not apply to the tiled samplers.
+    // The same for the untiled references here: the test binaries' film-wide sets hold 4096
+    // points (film_point_sets.cpp), so on this film at 16 spp each repeats 2 x 2 times (the
+    // tool builds one covering the film; FilmWideReference.InPixelOffsetsUniformWhenTheSetCoversTheFilm).
+    bool repeatedSet = false;
+    for (const SamplerInfo& info : ListSamplers())
+        repeatedSet |= info.name == GetParam() && !info.filmPointSet.empty();
     const bool tiled = GetParam().find("-tiled") != std::string::npos ||
-                       GetParam() == "fpo-periodic";
+                       GetParam() == "fpo-periodic" || repeatedSet;
     if (!tiled) {
         EXPECT_LT(ChiSquareUniform(offX), t1) << "pixel offset x";
         EXPECT_LT(ChiSquareUniform(offY), t1) << "pixel offset y";

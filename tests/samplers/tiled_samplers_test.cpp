@@ -79,7 +79,9 @@ TEST(TiledSampler, MeanCountIsSppAndTheDistributionIsReported) {
         // Each film mean is the tiling's density over W x H pixels: exact up to the border
         // tiles, i.e. within a few percent over 3072 pixels.
         EXPECT_NEAR(mean, spp, 0.03 * spp + 4 * sd / std::sqrt(double(seeds)));
-        if (spp == 1) EXPECT_GT(histogram[0], 0);  // nt / spp = 64: tiles of 8 x 8 pixels
+        if (spp == 1) {  // nt / spp = 64: tiles of 8 x 8 pixels
+            EXPECT_GT(histogram[0], 0);
+        }
     }
 }
 

@@ -42,12 +42,21 @@ class TileTable {
     const std::string& Name() const { return name_; }
     // The nt ranked points of tile `index` (0 <= index < C^4), tile-local in [0,1)^2.
     const Point2d* Points(int64_t index) const { return points_.data() + index * nt_; }
+    // The stored partitions (thesis A.2; the file's `partitions` line): subset sizes K.
+    const std::vector<int>& PartitionSizes() const { return partitionSizes_; }
+    // Partition j (subset size K = PartitionSizes()[j]) of tile `index`: the point indices of
+    // subset s (0 <= s < nt / K), K of them, in rank order.
+    const uint16_t* Subset(int64_t index, int j, int s) const {
+        return subsets_[size_t(j)].data() + index * nt_ + int64_t(s) * partitionSizes_[size_t(j)];
+    }
 
   private:
     int colors_ = 0, nt_ = 0;
     TileSetMethod method_ = TileSetMethod::Fpo;
     std::string name_;
     std::vector<Point2d> points_;  // C^4 * nt
+    std::vector<int> partitionSizes_;
+    std::vector<std::vector<uint16_t>> subsets_;  // per partition: C^4 * nt indices by subset
 };
 
 // Reads a tile-set file once per process (later calls with the same path share the table).
@@ -85,6 +94,10 @@ class ToroidalTiledSet {
     int Lattice() const { return a_; }
     // Point j < Size() in [0,1)^2.
     Point2d Point(int j) const;
+    // The tile index at lattice cell (u, v) (0 <= u, v < Lattice()), and a tile-local point of
+    // that cell placed on the torus (scaled, rotated): for walking the tiles directly.
+    int64_t TileAt(uint32_t u, uint32_t v) const;
+    Point2d Place(uint32_t u, uint32_t v, Point2d local) const;
 
   private:
     const TileTable* table_;
