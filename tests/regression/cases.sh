@@ -3,7 +3,9 @@
 #   case_args NAME  -> the msecurve arguments of the case (scene and render flags)
 REGRESSION_CASES=(cornell checkerboard direct ao)
 # Every sampler of `tessera samplers list` (add new ones here, then regenerate).
-REGRESSION_SAMPLERS=sobol,zsobol,halton,stratified,cmj,independent,global-jitter,fpo-tiled,ccvt-tiled
+# fpo and ccvt (the untiled references) are left out: every seed and spp would need its own
+# film-wide optimised set (minutes of CPU in a clean CI).
+REGRESSION_SAMPLERS=sobol,zsobol,halton,stratified,cmj,independent,global-jitter,fpo-tiled,ccvt-tiled,pmj02bn,dart
 REGRESSION_SPP=1,4,16,64
 REGRESSION_RES=32x32
 BASELINE_SEEDS=8       # seeds 0..7 in the baselines
