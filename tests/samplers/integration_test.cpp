@@ -108,7 +108,9 @@ constexpr int kSeeds = 96;
 // Per sampler, n, dimension pair: RMS error and bias per integrand.
 std::map<std::string, Result> Measure(const std::string& sampler, int n, int dimension,
                                       const std::vector<Integrand>& fs) {
-    const Point2i res{16, 16};
+    // dart builds its film-wide set per sampler (16 x 16 x 256 points: ~0.3 s CPU); a smaller
+    // film still holds pixels with exactly n samples and keeps the test's cost down.
+    const Point2i res = sampler == "dart" ? Point2i{8, 8} : Point2i{16, 16};
     std::vector<std::vector<double>> estimates(fs.size());
     for (int seed = 0; seed < kSeeds; ++seed) {
         auto s = Make(sampler, n, 1000 + seed, res);
