@@ -10,7 +10,13 @@ What is exported, matching what tessera renders:
   * materials: a matte glTF material (metallic 0 and KHR_materials_specular 0 or
     KHR_materials_ior 1, as the shipped Cornell box asks) becomes `diffuse` with the base colour
     factor; any other becomes `principled` (base colour, metallic, roughness); doubleSided ->
-    `twosided`. Textures are not exported (factors only);
+    `twosided`. The base colour texture is exported as a `bitmap` (UVs in the PLY; the factor
+    is then dropped, with a warning); other textures are not (factors only);
+  * glass (KHR_materials_transmission, _ior, _volume; see dielectric_bsdf_xml): with a volume
+    `roughdielectric` and a purely absorbing `homogeneous` interior medium (Beer-Lambert,
+    sigma_t = -ln(attenuationColor) / attenuationDistance), the integrator becoming `volpath`;
+    thin-walled `gltf_thin_dielectric` (scripts/mitsuba_gltf.py: register it before loading);
+    partial transmission as a `blendbsdf` of the two;
   * emission: emissiveFactor * KHR_materials_emissive_strength as an `area` emitter. Mitsuba's
     area lights emit on the front side only, tessera's from both sides of a doubleSided
     material: those get a second, flipped copy a hair behind them with a `null` BSDF and the
@@ -19,7 +25,7 @@ What is exported, matching what tessera renders:
     --camera 0), or, when the file has none, the same default camera as tessera
     (renderer/src/camera_setup.cpp: yfov 0.8, looking along -Z at the centre of the bounds,
     the bounds' front face fitted with a 5% margin);
-  * integrator `path` with max_depth = tessera's --max-depth + 1 (Mitsuba counts path
+  * integrator `path` (`volpath` when there is a medium) with max_depth = tessera's --max-depth + 1 (Mitsuba counts path
     segments: 1 = emitters seen directly, 2 = direct light; tessera counts bounces: 1 = direct
     light) and rr_depth = tessera's --rr-depth (the same meaning and survival rule on both
     sides: roulette after the BSDF sample of path vertex rr_depth on, 1 = the camera ray's hit);

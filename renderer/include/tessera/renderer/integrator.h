@@ -7,7 +7,11 @@
 //           vertices that sample a BSDF are 1..--max-depth, so --rr-depth above --max-depth
 //           never plays roulette)
 //   direct  direct lighting only: --light-samples light samples and --bsdf-samples BSDF
-//           samples per camera sample, combined with multi-sample MIS
+//           samples per camera sample, combined with multi-sample MIS; at transmitting
+//           surfaces (glass, thin sheets) it follows the dielectric interface, up to
+//           --max-depth scatterings on it, and adds the direct light of what is seen through
+//           and in the glass (as pbrt-v3's direct lighting follows specular reflection and
+//           transmission; docs/renderer-gltf.md)
 //   ao      ambient occlusion: one cosine-weighted ray of length --ao-radius per sample
 // direct and ao split trajectories (--splits K, thesis 5.4): each camera sample takes K
 // integrator samples, through Sampler::StartSplit, so that the sampler can hand each image
@@ -20,7 +24,8 @@
 //           choice, point, direction) come from the sampler: set s is image sample s of the
 //           pixel (-1, -1) holding --igi-sets samples, split --igi-paths ways (partitioned),
 //           so each set and the union of all sets are well distributed (thesis Fig. 5.21);
-//           later bounces use a seeded random stream.
+//           later bounces use a seeded random stream. Light paths go through glass; no
+//           virtual lights on transmitting surfaces; camera paths follow glass as `direct`.
 // Sampler dimensions are consumed in a fixed pattern per bounce (light choice 1D, light point
 // 2D, BSDF lobe 1D, BSDF direction 2D), as pbrt-v4 does; Russian roulette draws its 1D value
 // only when it applies.
