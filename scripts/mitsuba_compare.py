@@ -54,6 +54,9 @@ def main():
     ap.add_argument("--spp", type=int, required=True)
     ap.add_argument("--low-spp", type=int, required=True)
     ap.add_argument("--title", default="")
+    ap.add_argument("--variant", action="append", default=[], metavar="NAME=EXR",
+                    help="a Mitsuba render of a variant export at SPP spp (one seed): its bias^2 "
+                         "against tessera, taking its noise as Mitsuba's V_M")
     a = ap.parse_args()
     import mitsuba as mi
     mi.set_variant("scalar_rgb")
@@ -95,6 +98,18 @@ def main():
               "  (half the seed difference: " + ", ".join(f"{v:.1g}" for v in se) + ")")
     rel = (t.mean(axis=(0, 1)) / m.mean(axis=(0, 1)) - 1) * 100
     print("tessera / Mitsuba - 1: " + ", ".join(f"{v:+.2f}%" for v in rel))
+    for item in a.variant:
+        name, path = item.split("=", 1)
+        x = load(path)
+        b2x = mse(t, x) - vt / 2 - vm
+        per = ((t - x) ** 2).mean(axis=2) - vt / 2 - vm
+        se = float(per.std(ddof=1) / np.sqrt(per.size))
+        worst = np.sort(per.reshape(-1))[::-1]
+        share = float(worst[: per.size // 10].sum() / max(per.sum(), 1e-30))
+        print(f"variant {name}: bias^2 against tessera = {b2x:.3g} +- {se:.2g} "
+              f"({b2x / max((vt + vm) / 2, 1e-30):.2f} of the {2 * a.spp}-spp references' noise; "
+              f"the worst 10% of the pixels hold {100 * share:.0f}% of it); channel means "
+              + ", ".join(f"{v:.5f}" for v in x.mean(axis=(0, 1))))
     # The picture: T | M | signed relative difference.
     d = ((t - m).mean(axis=2) / np.maximum((t + m).mean(axis=2), 1e-6)) / 0.25
     diff = np.stack([np.clip(d, 0, 1), np.zeros_like(d), np.clip(-d, 0, 1)], axis=2)

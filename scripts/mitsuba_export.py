@@ -274,7 +274,7 @@ def opaque_bsdf_xml(p, tex):
     return inner
 
 
-def dielectric_bsdf_xml(p):
+def dielectric_bsdf_xml(p, thin="plugin"):
     """tessera's dielectric interface (bsdf.h): GGX of alpha = max(roughness^2, 1e-3), exact
     Fresnel at the IOR against a vacuum (ext_ior 1: Mitsuba's default is air, 1.000277),
     transmission tinted by the base colour. Refracting (a volume): `roughdielectric`.
@@ -285,6 +285,12 @@ def dielectric_bsdf_xml(p):
     (scripts/mitsuba_gltf.py, registered by the scripts that load these scenes)."""
     alpha = max(p["roughness"] ** 2, 1e-3)
     tint = ", ".join(f"{c:.6g}" for c in p["base"])
+    if p["volume"] is None and thin == "builtin":
+        # Mitsuba's own thin sheet, for measuring how far it is from glTF's (docs): smooth,
+        # slab reflectance 2R / (1 + R).
+        return (f'<bsdf type="thindielectric"><float name="int_ior" value="{p["ior"]:.6g}"/>'
+                f'<float name="ext_ior" value="1"/>'
+                f'<rgb name="specular_transmittance" value="{tint}"/></bsdf>')
     if p["volume"] is None:
         return (f'<bsdf type="gltf_thin_dielectric"><float name="alpha" value="{alpha:.6g}"/>'
                 f'<float name="eta" value="{p["ior"]:.6g}"/>'
@@ -295,16 +301,16 @@ def dielectric_bsdf_xml(p):
             f'<rgb name="specular_transmittance" value="{tint}"/></bsdf>')
 
 
-def bsdf_xml(p, tex=None):
+def bsdf_xml(p, tex=None, thin="plugin"):
     # tessera: f = (1 - tw) f_opaque + tw f_dielectric, tw = (1 - metallic) transmission.
     tw = (1.0 - min(max(p["metallic"], 0.0), 1.0)) * p.get("transmission", 0.0)
     if tw <= 0.0:
         return opaque_bsdf_xml(p, tex)
     if tw >= 1.0:
-        return dielectric_bsdf_xml(p)
+        return dielectric_bsdf_xml(p, thin)
     q = dict(p, metallic=min(1.0, p["metallic"] / (1.0 - tw)))
     return (f'<bsdf type="blendbsdf"><float name="weight" value="{tw:.6g}"/>'
-            f'{opaque_bsdf_xml(q, tex)}{dielectric_bsdf_xml(p)}</bsdf>')
+            f'{opaque_bsdf_xml(q, tex)}{dielectric_bsdf_xml(p, thin)}</bsdf>')
 
 
 def default_camera(lo, hi, aspect):
@@ -322,7 +328,7 @@ SAMPLERS = {"independent": "independent", "sobol": "ldsampler", "stratified": "s
 
 
 def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="independent",
-                 rr_depth=5):
+                 rr_depth=5, thin="plugin"):
     """Writes out_xml (+ PLY meshes beside it); returns a short summary dict."""
     doc, buffers = load_gltf(gltf_path)
     out_dir = os.path.dirname(os.path.abspath(out_xml))
@@ -386,7 +392,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
             face_normals = "false" if nrm is not None else "true"
             shapes.append(f'  <shape type="ply"><string name="filename" value="{rel}"/>'
                           f'<boolean name="face_normals" value="{face_normals}"/>'
-                          f'{bsdf_xml(p, tex)}{interior}{emitter}</shape>')
+                          f'{bsdf_xml(p, tex, thin)}{interior}{emitter}</shape>')
             triangles += len(faces)
             if emitter and p["double_sided"]:
                 # tessera lets a double-sided emissive material emit from both sides; Mitsuba's
@@ -458,6 +464,9 @@ def main():
                     help="tessera's --rr-depth = Mitsuba's rr_depth (default 5)")
     ap.add_argument("--sampler", default="independent", choices=sorted(SAMPLERS),
                     help="tessera's --sampler; exported as its Mitsuba counterpart")
+    ap.add_argument("--thin", default="plugin", choices=["plugin", "builtin"],
+                    help="thin-walled glass as glTF's (the gltf_thin_dielectric plugin, default) "
+                         "or as Mitsuba's own smooth thindielectric (to measure the difference)")
     ap.add_argument("-o", "--output", required=True, help="Mitsuba XML scene to write")
     a = ap.parse_args()
     try:
@@ -468,7 +477,8 @@ def main():
         sys.exit(f"mitsuba_export.py: --res/--spp/--max-depth: bad value ({a.res}, {a.spp}, "
                  f"{a.max_depth})")
     try:
-        info = export_scene(a.scene, w, h, a.spp, a.max_depth, a.output, a.sampler, a.rr_depth)
+        info = export_scene(a.scene, w, h, a.spp, a.max_depth, a.output, a.sampler, a.rr_depth,
+                            a.thin)
     except (OSError, ExportError, KeyError, json.JSONDecodeError) as e:
         sys.exit(f"mitsuba_export.py: {e}")
     print(f"{a.output}: {info['shapes']} shapes, {info['triangles']} triangles, "

@@ -567,7 +567,8 @@ class IgiIntegrator final : public Integrator {
 const std::vector<IntegratorInfo>& ListIntegrators() {
     static const std::vector<IntegratorInfo> list = {
         {"path", "path tracing with next-event estimation, MIS and Russian roulette"},
-        {"direct", "direct lighting with MIS (--light-samples, --bsdf-samples)"},
+        {"direct", "direct lighting with MIS (--light-samples, --bsdf-samples), through glass "
+                   "up to --max-depth scatterings"},
         {"ao", "ambient occlusion, cosine-weighted, radius --ao-radius"},
         {"igi", "instant global illumination: clamped virtual point lights"},
     };
