@@ -7,7 +7,7 @@
 #
 #   scripts/calibrate-regression.sh [SETS] [SAMPLER...]      (default: 200, every sampler)
 #
-# Environment: POWER_EVERY=k (power variants on every k-th set, default 4), OUT=dir (default
+# Environment: NICE (default 10), POWER_EVERY=k (power variants on every k-th set, default 4), OUT=dir (default
 # out/calibration). Lines are appended to OUT/<sampler>.txt, so an interrupted run resumes
 # where it stopped; the summary is recomputed from everything collected so far.
 set -euo pipefail
@@ -20,7 +20,7 @@ test_bin=build/tests/renderer/renderer_test
 samplers_bin=build/tests/samplers/samplers_test
 [ -x "$test_bin" ] || { echo "tessera: $test_bin: not built (bash scripts/build.sh)" >&2; exit 1; }
 if [ $# -eq 0 ]; then
-    mapfile -t names < <(build/tools/tessera samplers list | awk '{print $1}')
+    mapfile -t names < <(build/tools/tessera samplers list | awk '/^[^ ]/ {print $1}')  # not the option lines
 else
     names=("$@")
 fi
@@ -31,7 +31,7 @@ for s in "${names[@]}"; do
     if [ "$done_sets" -lt "$sets" ]; then
         TESSERA_CALIBRATE_SAMPLER="$s" TESSERA_CALIBRATE_START="$done_sets" \
         TESSERA_CALIBRATE_SETS=$((sets - done_sets)) TESSERA_CALIBRATE_POWER_EVERY=${POWER_EVERY:-4} \
-            nice -n 10 "$test_bin" --gtest_also_run_disabled_tests \
+            nice -n "${NICE:-10}" "$test_bin" --gtest_also_run_disabled_tests \
             --gtest_filter=RenderRegression.DISABLED_Calibrate | grep '^calibrate ' >>"$file"
     fi
 done

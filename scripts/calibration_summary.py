@@ -79,7 +79,8 @@ def main(folder):
         sets = {}
         for line in f.read_text().splitlines():
             w = line.split()
-            if len(w) < 12 or w[0] != "calibrate":
+            # A run killed mid-write leaves a cut last line: skip what does not parse.
+            if len(w) != 17 or w[0] != "calibrate" or not (w[4].isdigit() and w[10] in "01"):
                 continue
             sampler, k, case, variant, fail = w[2], int(w[4]), w[6], w[8], int(w[10])
             sets.setdefault((variant, k), {})[case] = fail
