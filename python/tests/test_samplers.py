@@ -23,7 +23,13 @@ def test_list_matches_the_registry(tool):
     assert all(s["description"] for s in samplers.list())
 
 
-@pytest.mark.parametrize("name", [s["name"] for s in samplers.list()])
+# `fpo` and `ccvt` need a film-wide optimised point set (points=FILE): the tessera tool builds
+# and caches one (tools/film_point_cache.cpp); the Python package has no such provider, so they
+# are compared only where a set is given (not here).
+PER_PIXEL = [s["name"] for s in samplers.list() if s["name"] not in ("fpo", "ccvt")]
+
+
+@pytest.mark.parametrize("name", PER_PIXEL)
 def test_pixel_samples_equal_the_tool_bit_for_bit(tool, name):
     for pixel, spp, seed in [((0, 0), 4, 1), ((5, 3), 16, 7), ((7, 7), 3, 0)]:
         s = samplers.create(name, spp=spp, seed=seed, resolution=(8, 8))
@@ -34,7 +40,7 @@ def test_pixel_samples_equal_the_tool_bit_for_bit(tool, name):
         assert np.array_equal(mine, theirs), name
 
 
-@pytest.mark.parametrize("name", [s["name"] for s in samplers.list()])
+@pytest.mark.parametrize("name", PER_PIXEL)
 def test_film_samples_are_the_pixels_samples(name):
     s = samplers.create(name, spp=4, seed=3, resolution=(6, 5))
     film = s.film_samples(dims=5)
