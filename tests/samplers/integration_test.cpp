@@ -157,6 +157,20 @@ TEST(AnalyticIntegrands, EverySamplerUnbiasedAndTheRmsTable) {
     std::printf("%-14s %4s", "sampler", "n");
     for (const Integrand& f : fs) std::printf(" %15s", f.name.c_str());
     std::printf("\n");
+    // Every bias is tested at one z threshold, Sidak-corrected for all comparisons of the
+    // run (samplers x 3 n x 2 dimension pairs x integrands) to a 1% family-wise false-alarm
+    // rate (about 4.3 sigma for 13 samplers): a plain 4 sigma over ~550 comparisons fails
+    // about one run in thirty without any bias.
+    const double comparisons = double(names.size()) * 3 * 2 * double(fs.size());
+    double zLo = 0, zHi = 10;  // two-sided normal quantile by bisection on erfc
+    const double perComparison = 1 - std::pow(0.99, 1 / comparisons);
+    for (int i = 0; i < 100; ++i) {
+        const double mid = (zLo + zHi) / 2;
+        (std::erfc(mid / std::sqrt(2.0)) > perComparison ? zLo : zHi) = mid;
+    }
+    const double z = (zLo + zHi) / 2;
+    std::printf("bias threshold %.2f standard errors (%g comparisons, 1%% family-wise)\n", z,
+                comparisons);
     for (const std::string& name : names) {
         for (int n : {16, 64, 256}) {
             auto r2 = Measure(name, n, 2, fs), r10 = Measure(name, n, 10, fs);
@@ -169,7 +183,7 @@ TEST(AnalyticIntegrands, EverySamplerUnbiasedAndTheRmsTable) {
                 for (const Integrand& f : fs) {
                     const Result& x = r->at(f.name);
                     // Exact estimates (zero spread) must then be exact.
-                    EXPECT_LE(std::abs(x.bias), 4 * x.stderr_ + 1e-6)
+                    EXPECT_LE(std::abs(x.bias), z * x.stderr_ + 1e-6)
                         << name << " n " << n << " " << f.name << " bias " << x.bias;
                 }
         }
