@@ -90,8 +90,10 @@ TEST(FilmWithSamplers, ConstantRadianceIsConstantForEverySamplerAndFilter) {
                 // The tiled samplers' film-wide tiling has density spp up to its border
                 // tiles (a tile spans sqrt(nt / spp) pixels), so the total is spp per pixel
                 // only on average over seeds; global-jitter wraps its strata, exactly.
+                // So do the untiled film-wide sets (fpo, ccvt: one optimised set over a square
+                // of max(W, H) pixels cut to the film).
                 const bool tiled = info.name.find("-tiled") != std::string::npos ||
-                                   info.name == "fpo-periodic";
+                                   info.name == "fpo-periodic" || !info.filmPointSet.empty();
                 if (tiled) {
                     EXPECT_NEAR(double(total), double(res.x) * res.y * spp,
                                 0.15 * res.x * res.y * spp);
@@ -100,8 +102,9 @@ TEST(FilmWithSamplers, ConstantRadianceIsConstantForEverySamplerAndFilter) {
                     EXPECT_EQ(total, uint64_t(res.x) * res.y * spp) << "density is spp on average";
                 }
                 if (tiled) {
-                } else if (info.name == "global-jitter") {
-                    EXPECT_GT(varying, 0) << "global-jitter's counts vary from pixel to pixel";
+                } else if (info.name == "global-jitter" || info.name == "dart") {
+                    // Both place W*H*spp points over the whole film, not spp per pixel.
+                    EXPECT_GT(varying, 0) << info.name << "'s counts vary from pixel to pixel";
                 } else {
                     EXPECT_EQ(varying, 0);
                 }
