@@ -11,7 +11,7 @@
 #include "file_output.h"
 #include "limits.h"
 #include "messages.h"
-#include "quiet_stderr.h"
+#include "tessera/imageio/quiet_stderr.h"
 
 namespace tessera::tools {
 
@@ -41,7 +41,7 @@ void WriteImage(const std::string& path, int width, int height, int channels,
 }
 
 ImageData ReadImage(const std::string& path) {
-    QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
+    imageio::QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw CommandError(path + ": is a directory, not an image");

@@ -1,6 +1,6 @@
 #include "tessera/renderer/lights.h"
 
-#include "quiet_stderr.h"
+#include "tessera/imageio/quiet_stderr.h"
 #include "tessera/imageio/image_io.h"
 
 #include <algorithm>
@@ -75,7 +75,7 @@ bool Environment::Load(const std::string& path, float scale, std::string* error)
         *error = path + ": environment map not found";
         return false;
     }
-    QuietStderr quiet;  // libpng prints its own error lines
+    imageio::QuietStderr quiet;  // libpng prints its own error lines
     std::string why;
     auto in = imageio::OpenInput(path, &why);
     if (!in) {

@@ -1,6 +1,6 @@
 #include "tessera/renderer/texture.h"
 
-#include "quiet_stderr.h"
+#include "tessera/imageio/quiet_stderr.h"
 #include "tessera/imageio/image_io.h"
 
 #include <algorithm>
@@ -230,7 +230,7 @@ bool DecodeTextureImage(const unsigned char* data, size_t size, const std::strin
         return false;
     };
     if (data == nullptr || size == 0) return fail("empty image data");
-    QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
+    imageio::QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
     std::string name = FormatName(data, size, nameHint);
     // glTF colour and alpha are independent (unassociated): no premultiplication on read.
     std::string openError;

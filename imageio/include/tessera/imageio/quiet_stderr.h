@@ -10,7 +10,7 @@
 
 #include <mutex>
 
-namespace tessera::renderer {
+namespace tessera::imageio {
 
 class QuietStderr {
   public:
@@ -52,4 +52,4 @@ class QuietStderr {
     }
 };
 
-}  // namespace tessera::renderer
+}  // namespace tessera::imageio
