@@ -104,6 +104,10 @@ TEST(TilesetCli, BadInputIsOneLine) {
     EXPECT_EQ(Tool("tileset build --nt 2 -o " + Tmp("x.tset"), &log), 1);
     EXPECT_EQ(Tool("tileset build --shard 3/2 -o " + Tmp("x.tset"), &log), 1);
     EXPECT_NE(log.find("--shard"), std::string::npos) << log;
+    EXPECT_EQ(Tool("tileset build --restarts 999 -o " + Tmp("x.tset"), &log), 1);
+    EXPECT_EQ(log, "tessera: --restarts: expected 0..256\n");
+    EXPECT_EQ(Tool("tileset build --fpo-variant nope -o " + Tmp("x.tset"), &log), 1);
+    EXPECT_EQ(log, "tessera: --fpo-variant nope: expected local, global or hybrid\n");
     EXPECT_FALSE(std::ifstream(Tmp("x.tset")).good());
 }
 
