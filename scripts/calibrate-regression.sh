@@ -32,7 +32,7 @@ for s in "${names[@]}"; do
         TESSERA_CALIBRATE_SAMPLER="$s" TESSERA_CALIBRATE_START="$done_sets" \
         TESSERA_CALIBRATE_SETS=$((sets - done_sets)) TESSERA_CALIBRATE_POWER_EVERY=${POWER_EVERY:-4} \
             nice -n "${NICE:-10}" "$test_bin" --gtest_also_run_disabled_tests \
-            --gtest_filter=RenderRegression.DISABLED_Calibrate | grep '^calibrate ' >>"$file"
+            --gtest_filter=RenderRegression.DISABLED_Calibrate | grep --line-buffered '^calibrate ' >>"$file"
     fi
 done
 # The decorrelation test of the samplers over DECORRELATION_SEEDS seeds (default 200): how
