@@ -73,6 +73,34 @@ bool TileTable::Build(const PointTileSet& set, const std::string& name, std::str
             }
         }
     }
+    // Ranked-prefix quality of the one-colour tiles, incrementally: nearest[i] is point i's
+    // squared toroidal distance to its nearest neighbour among the first k points.
+    prefixQuality_.assign(static_cast<size_t>(nt) + 1, 0.0);
+    for (int col = 0; col < c; ++col) {
+        const Point2d* p = Points(tiling::TileIndex(col, col, col, col, c));
+        std::vector<double> nearest(static_cast<size_t>(nt), 1e300);
+        double sum = 0;  // of sqrt(nearest[i]) over i < k, k >= 2
+        for (int k = 1; k <= nt; ++k) {
+            const int q = k - 1;
+            for (int i = 0; i < q; ++i) {
+                double dx = std::abs(p[i].x - p[q].x), dy = std::abs(p[i].y - p[q].y);
+                dx = std::min(dx, 1 - dx), dy = std::min(dy, 1 - dy);
+                const double d2 = dx * dx + dy * dy;
+                if (d2 < nearest[size_t(i)]) {
+                    if (k > 2) sum -= std::sqrt(nearest[size_t(i)]);
+                    nearest[size_t(i)] = d2;
+                    if (k > 2) sum += std::sqrt(d2);
+                }
+                nearest[size_t(q)] = std::min(nearest[size_t(q)], d2);
+            }
+            if (k == 2) sum = std::sqrt(nearest[0]) + std::sqrt(nearest[1]);
+            else if (k > 2) sum += std::sqrt(nearest[size_t(q)]);
+            const double dmax = std::sqrt(2.0 / (std::sqrt(3.0) * k));
+            prefixQuality_[size_t(k)] += k == 1 ? 1.0 / c : sum / k / dmax / c;
+        }
+    }
+    const double packing = set.Header().avgMindist;
+    tilingQuality_ = std::isfinite(packing) ? packing : prefixQuality_[size_t(nt)];
     return true;
 }
 
@@ -228,7 +256,11 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
           film_(std::move(film)),
           filmSet_(std::move(filmSet)),
           integration_(std::move(integration)),
-          latinize_(latinize) {}
+          latinize_(latinize) {
+        auto choice = std::make_shared<std::vector<const TileTable*>>(kChoiceCache + 1);
+        for (int m = 1; m <= kChoiceCache; ++m) (*choice)[size_t(m)] = ChooseSet(m);
+        choice_ = std::move(choice);
+    }
     std::string Name() const override { return name_; }
 
     int SamplesInPixel(Point2i pixel) const override { return ImagePoints(pixel, nullptr); }
@@ -300,24 +332,40 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
     std::string name_;
     FilmTiling film_;
     std::shared_ptr<const FilmPointSet> filmSet_;
-    // The tile set a set of m points is made from: the one whose smallest square lattice
-    // covering m points wastes least (a^2 nt - m smallest), ties to the larger nt (fewer,
-    // larger tiles). Measured (docs/samplers-tiled.md): whole tiles integrate far better than
-    // ranked prefixes, and one nt = 64 tile better than 2 x 2 tiles of nt = 16.
-    const TileTable& SetFor(int m) const {
+    // The tile set a set of m points is made from: the one whose a x a lattice (a the
+    // smallest with a^2 nt >= m) promises the best-spread set, by TileTable::PrefixQuality:
+    // exactly for a single tile (a = 1: its ranked prefix of m points); for a >= 2 the
+    // estimate TilingQuality() sqrt(m / (a^2 nt)), a lower bound for a whole tiling's quality
+    // -- dropping the last-ranked points never shortens a nearest-neighbour distance, only
+    // dmax grows -- which is tight for nearly whole
+    // lattices and favours them, as it should: whole tiles integrate far better than short
+    // ranked prefixes (docs/samplers-tiled.md). Ties to the smaller covering, then the larger
+    // nt. With the default sets (nt = 8 .. 64) nearly every m gets a whole or almost whole
+    // tiling, so the per-pixel mindist no longer dips past whole-tile counts. Chosen once per
+    // m up to kChoiceCache, on the fly beyond.
+    static constexpr int kChoiceCache = 1024;
+    const TileTable* ChooseSet(int m) const {
         const TileTable* best = nullptr;
+        double bestScore = 0;
         int64_t bestCover = 0;
         for (const auto& t : integration_) {
+            const int64_t nt = t->PointsPerTile();
             int64_t a = 1;
-            while (a * a * t->PointsPerTile() < m) ++a;
-            const int64_t cover = a * a * t->PointsPerTile();
-            if (!best || cover < bestCover ||
-                (cover == bestCover && t->PointsPerTile() > best->PointsPerTile())) {
-                best = t.get();
-                bestCover = cover;
+            while (a * a * nt < m) ++a;
+            const int64_t cover = a * a * nt;
+            const double score = a == 1 ? t->PrefixQuality(m)
+                                        : t->TilingQuality() * std::sqrt(double(m) / double(cover));
+            if (!best || score > bestScore ||
+                (score == bestScore && (cover < bestCover ||
+                                        (cover == bestCover && nt > best->PointsPerTile())))) {
+                best = t.get(), bestScore = score, bestCover = cover;
             }
         }
-        return *best;
+        return best;
+    }
+    const TileTable& SetFor(int m) const {
+        if (m >= 1 && m <= kChoiceCache) return *(*choice_)[size_t(m)];
+        return *ChooseSet(std::max(m, 1));
     }
     // Trajectory splitting with the tile sets' partitions (thesis A.2): the pixel's n image
     // samples, K integrator samples each, draw on a x a whole tiles (a^2 divides K) whose
@@ -381,6 +429,7 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
         return set.Place(u, v, plan.table->Points(tile)[point]);
     }
     std::vector<std::shared_ptr<const TileTable>> integration_;
+    std::shared_ptr<const std::vector<const TileTable*>> choice_;  // ChooseSet(m), shared by clones
     bool latinize_;
     mutable bool planValid_ = false;  // the last plan (per clone)
     mutable int planN_ = 0, planK_ = 0;
@@ -406,16 +455,25 @@ bool ParseOnOff(const std::string& v, bool* out) {
 
 namespace detail {
 
+namespace {
+// The shipped sizes of the default further-dimension sets: whole tilings a^2 nt of these lie
+// within about 12 % above any count from 8 to 256 and beyond, so a per-pixel set is nearly
+// always (almost) whole tiles; nt = 16 is the thesis's choice (5.4). Below nt = 8 the corner
+// octagons do not fit.
+constexpr int kDefaultSetSizes[] = {8, 10, 12, 14, 16, 20, 24, 28, 32, 40, 48, 56, 64};
+}  // namespace
+
 std::vector<SamplerOptionInfo> TiledSamplerOptions(TileSetMethod method) {
+    std::string sizes;
+    for (int nt : kDefaultSetSizes) sizes += (sizes.empty() ? "" : ",") + std::to_string(nt);
     return {
         {"image", "FILE (default " + DefaultTileSetFile(method, true) + ")",
          "tile set of the image plane (complete)"},
-        {"tileset", "FILE[+FILE...] (default " + [&] {
-             std::string v;
-             for (const std::string& f : DefaultTileSetFiles(method)) v += (v.empty() ? "" : "+") + f;
-             return v;
-         }() + ")",
-         "tile sets of every further dimension (complete; per set size the one that fits best)"},
+        {"tileset", "FILE[+FILE...] (default the shipped " +
+                        std::string(method == TileSetMethod::Fpo ? "fpo" : "ccvt") +
+                        "-c2-complete-nt{" + sizes + "}.tset)",
+         "tile sets of every further dimension (complete; per set size the one whose tiling is "
+         "best spread)"},
         {"tiling", "stochastic|deterministic|periodic (default stochastic)",
          "colour function of the image-plane tiling (periodic: one tile repeated)"},
         {"latinize", "on|off (default off)", "latinize each per-pixel set (thesis A.4)"},
@@ -431,7 +489,9 @@ std::string DefaultTileSetFile(TileSetMethod method, bool imagePlane) {
 
 std::vector<std::string> DefaultTileSetFiles(TileSetMethod method) {
     const std::string m = method == TileSetMethod::Fpo ? "fpo" : "ccvt";
-    return {m + "-c2-complete-nt16.tset", m + "-c2-complete-nt64.tset"};
+    std::vector<std::string> files;
+    for (int nt : kDefaultSetSizes) files.push_back(m + "-c2-complete-nt" + std::to_string(nt) + ".tset");
+    return files;
 }
 
 std::unique_ptr<Sampler> CreateTiledSampler(TileSetMethod method, const SamplerOptions& o,

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <map>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <iterator>
 #include <set>
 
@@ -234,8 +235,11 @@ TEST(ShippedTileSets, PackingMetricsAndPartitionQuality) {
 }
 
 TEST(ShippedTileSets, FileRoundTripIsByteExact) {
-    for (const char* name : {"fpo-c2-complete-nt16.tset", "fpo-c2-complete-nt64.tset",
-                             "ccvt-c2-complete-nt16.tset", "ccvt-c2-complete-nt64.tset"}) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(TESSERA_DATA_DIR) + "/tilesets"))
+        if (entry.path().extension() == ".tset") names.push_back(entry.path().filename().string());
+    EXPECT_GE(names.size(), 30u);
+    for (const std::string& name : names) {
         const PointTileSet set = ReadShipped(name);
         std::ifstream f(Shipped(name), std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());

@@ -111,14 +111,59 @@ TEST(TiledSampler, FilmSetHasNoSeamsAndTheTileSetsMindist) {
     EXPECT_LE(mind, header.mindist * 1.05);
 }
 
+TEST(TiledSampler, PerPixelMeanMindistDoesNotDipPastWholeTiles) {
+    // Issue 10: with only nt = 16 and 64 tiles, a pixel holding just more than a whole-tile
+    // count (n = 17, 65, 145) drew short ranked prefixes of 2 x 2 or 3 x 3 tiles and its mean
+    // mindist fell from ~0.91 to 0.65-0.70. With the default sizes (nt = 8 .. 64) and the
+    // quality-based choice it stays high for every n from 8 to 256 (measured minimum 0.83
+    // over 8 pixels, `tessera samplers sets`); 0.78 leaves room for the 3 pixels used here.
+    for (const char* sampler : {"fpo-tiled", "ccvt-tiled"}) {
+        auto s = Make(sampler, 16, 5, {16, 16});
+        double worst = 1e300;
+        int worstN = 0;
+        for (int n = 8; n <= 256; ++n) {
+            double sum = 0;
+            int sets = 0;
+            for (Point2i pixel : {Point2i{0, 0}, Point2i{7, 3}, Point2i{11, 14}}) {
+                std::vector<Point2d> pts;
+                for (int i = 0; i < n; ++i) {
+                    s->StartPixelSample(pixel, i, 2);
+                    s->SetPixelSampleCount(n);
+                    const Point2f p = s->Get2D();
+                    pts.push_back({p.x, p.y});
+                }
+                double mean = 0;
+                for (size_t i = 0; i < pts.size(); ++i) {
+                    double best = 1e300;
+                    for (size_t j = 0; j < pts.size(); ++j) {
+                        if (j == i) continue;
+                        double dx = std::abs(pts[i].x - pts[j].x), dy = std::abs(pts[i].y - pts[j].y);
+                        dx = std::min(dx, 1 - dx), dy = std::min(dy, 1 - dy);
+                        best = std::min(best, dx * dx + dy * dy);
+                    }
+                    mean += std::sqrt(best);
+                }
+                const double dmax = std::sqrt(2.0 / (std::sqrt(3.0) * n));
+                sum += mean / n / dmax;
+                ++sets;
+            }
+            if (sum / sets < worst) worst = sum / sets, worstN = n;
+        }
+        std::printf("%s: lowest mean mindist of the per-pixel sets over n = 8..256: %.4f at n = %d\n",
+                    sampler, worst, worstN);
+        // CCVT sets are less spread than FPO ones by construction (header mean ~0.80-0.84).
+        EXPECT_GT(worst, std::string(sampler) == "fpo-tiled" ? 0.78 : 0.70) << sampler;
+    }
+}
+
 TEST(TiledSampler, WholeTilePixelSetsKeepTheTileSetsMindist) {
-    // A pixel holding n = 16 or 64 samples draws each dimension pair from whole tiles (one
-    // tile of nt = n on the 1 x 1 lattice), Cranley-Patterson rotated: the toroidal mindist is
-    // at least the set's worst case min(seam mindist, mindist inside a tile).
+    // A pixel holding n = nt samples of a default set draws each dimension pair from whole
+    // tiles (one tile of nt = n on the 1 x 1 lattice), Cranley-Patterson rotated: the toroidal
+    // mindist is at least the set's worst case min(seam mindist, mindist inside a tile). (A
+    // set choice that took a prefix of a larger set instead would fall below it.)
     auto s = Make("fpo-tiled", 16, 1, {32, 32});
-    for (int n : {16, 64}) {
-        const PointTileSetHeader h =
-            HeaderOf(n == 16 ? "fpo-c2-complete-nt16.tset" : "fpo-c2-complete-nt64.tset");
+    for (int n : {8, 16, 24, 40, 64}) {
+        const PointTileSetHeader h = HeaderOf("fpo-c2-complete-nt" + std::to_string(n) + ".tset");
         for (Point2i pixel : {Point2i{0, 0}, Point2i{5, 9}})
             for (int d : {2, 12}) {
                 std::vector<Point2d> pts;

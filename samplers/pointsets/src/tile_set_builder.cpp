@@ -302,7 +302,11 @@ class Builder {
         pts = std::move(best);
         for (size_t k = fixed; k < pts.size(); ++k) {
             const Point2d p{pts[k].x - O.x, pts[k].y - O.y};
-            if (!(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1) || InTileFrame(p, d_))
+            // The restricted optimisers may leave a point on the frame's boundary (the thesis's
+            // CCVT step stops sites where they meet D); computed in the optimiser's scaled
+            // coordinates, that point can land a rounding error inside the frame here, so the
+            // frame is tested shrunk by a relative 1e-9.
+            if (!(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1) || InTileFrame(p, d_ * (1 - 1e-9)))
                 return Fail("tile " + std::to_string(index) + ": an interior point left the interior",
                             error);
             local.push_back(p);

@@ -20,6 +20,7 @@
 //    random order otherwise. Then a Cranley-Patterson rotation hashed from the same key: every
 //    point is uniform on the torus (unbiased estimates) and the toroidal mindist is kept.
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,6 +50,14 @@ class TileTable {
     const uint16_t* Subset(int64_t index, int j, int s) const {
         return subsets_[size_t(j)].data() + index * nt_ + int64_t(s) * partitionSizes_[size_t(j)];
     }
+    // Mean mindist (relative to the hexagonal dmax of k points) of the first k ranked points of
+    // the C one-colour tiles (c, c, c, c), each a torus by itself, averaged over c (1 <= k <=
+    // nt; 1 for k = 1). Exact for a 1 x 1 toroidal tiling; the per-tile estimate of a larger
+    // lattice's ranked prefixes. Computed once in Build (O(C nt^2)).
+    double PrefixQuality(int k) const { return prefixQuality_[size_t(std::clamp(k, 1, nt_))]; }
+    // Mean mindist of whole tilings of this set: the file's measured mean delta_x over its
+    // packing (seams included), or PrefixQuality(nt) when the file does not carry it.
+    double TilingQuality() const { return tilingQuality_; }
 
   private:
     int colors_ = 0, nt_ = 0;
@@ -57,6 +66,8 @@ class TileTable {
     std::vector<Point2d> points_;  // C^4 * nt
     std::vector<int> partitionSizes_;
     std::vector<std::vector<uint16_t>> subsets_;  // per partition: C^4 * nt indices by subset
+    std::vector<double> prefixQuality_;            // index k = 0 .. nt
+    double tilingQuality_ = 0;
 };
 
 // Reads a tile-set file once per process (later calls with the same path share the table).
