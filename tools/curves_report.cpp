@@ -1,5 +1,6 @@
 #include "curves_report.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -68,7 +69,11 @@ double FloorOf(const Sweep& sweep) {
 }  // namespace
 
 std::string CropFileName(const std::string& sampler, int spp) {
-    return sampler + "-" + std::to_string(spp) + ".png";
+    // A sampler with options (fpo-tiled:image=data/tilesets/x.tset) names no directory.
+    std::string name = sampler;
+    for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-' && c != '_') c = '_';
+    return name + "-" + std::to_string(spp) + ".png";
 }
 
 void WriteCurvesOutputs(const std::string& dir, const Sweep& sweep,

@@ -3,7 +3,8 @@
 # film (tessera zoneplate, Lanczos a = 2 as in the thesis), measured against the analytic
 # image: z' integrated against the same filter with the film's normalisation, by Gauss-Legendre
 # quadrature (zoneplate_reference.py). Untiled against tiled FPO with several (C, nt) when
-# the tiled samplers are built (ZP_SAMPLERS names them, e.g. with their parameters).
+# the tiled samplers are built (ZP_SAMPLERS names them, e.g. with their parameters); the
+# untiled fpo and ccvt only at the spp whose film set holds at most FILM_MAX_POINTS points.
 # The rows go into the msecurve format, so `tessera msecurve merge` draws the plots and report.
 #   bash scripts/experiments/01-zone-plate.sh     (RES=128x128 SEEDS=4 SPP=1,2,4,8,16,32)
 source "$(dirname "$0")/common.sh"
@@ -14,7 +15,14 @@ name=zoneplate
 dir="$OUT/$name"
 runs="$dir/runs"
 mkdir -p "$runs/crops"
-samplers="$(available_samplers "${ZP_SAMPLERS:-$ALL_SAMPLERS,global-jitter}")"
+# Tiled FPO with several (C, nt) on the image plane (Figure 5.14), by shipped set, relative to
+# the repository (the script runs from there so that the names stay short).
+cd "$ROOT"
+variants=""
+for set in fpo-c2-complete-nt16 fpo-c3-complete-nt64 fpo-c4-complete-nt64 fpo-c2-complete-nt256; do
+  variants+=",fpo-tiled:image=data/tilesets/$set.tset"
+done
+samplers="$(available_samplers "${ZP_SAMPLERS:-$ALL_SAMPLERS,global-jitter$variants}")"
 w="${RES%x*}" h="${RES#*x}"
 ref="$dir/analytic.pfm"
 [[ -f "$ref" ]] || "$PYTHON" "$ROOT/scripts/experiments/zoneplate_reference.py" \
@@ -25,6 +33,11 @@ csv="$runs/curves.csv"
 echo "sampler,spp,samples,seed,mse,relmse,time_s" > "$csv.tmp"
 for s in ${samplers//,/ }; do
   for spp in ${SPP//,/ }; do
+    # The untiled film-wide sets (fpo, ccvt: one optimised set of W H spp points per seed,
+    # cached) only up to FILM_MAX_POINTS points (default 65536).
+    if [[ $s == fpo || $s == ccvt ]] && (( w * h * spp > ${FILM_MAX_POINTS:-65536} )); then
+      continue
+    fi
     for ((seed = 0; seed < SEEDS; ++seed)); do
       img="$runs/img.exr"
       line="$(nice -n 10 "$TESSERA" zoneplate --sampler "$s" --spp "$spp" --seed "$seed" \
@@ -33,7 +46,7 @@ for s in ${samplers//,/ }; do
       read -r mse rel < <("$TESSERA" mse "$img" "$ref" --json |
         "$PYTHON" -c 'import json,sys; d=json.load(sys.stdin); print(repr(d["mse"]), repr(d["relmse"]))')
       echo "$s,$spp,$spp,$seed,$mse,$rel,$t" >> "$csv.tmp"
-      [[ $seed -eq 0 ]] && oiiotool "$img" --cut "$crop" -d uint8 -o "$runs/crops/$s-$spp.png"
+      [[ $seed -eq 0 ]] && oiiotool "$img" --cut "$crop" -d uint8 -o "$runs/crops/${s//[^A-Za-z0-9._-]/_}-$spp.png"
     done
     echo "zone plate: $s $spp spp done" >&2
   done

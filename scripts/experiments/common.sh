@@ -21,8 +21,8 @@ PYTHON="${PYTHON:-$( [[ -x /usr/bin/python3 ]] && echo /usr/bin/python3 || echo 
 available_samplers() {
   local have list="" missing=""
   have="$("$TESSERA" samplers list | awk '{print $1}')"
-  for s in ${1//,/ }; do
-    if grep -qx "$s" <<<"$have"; then list+="${list:+,}$s"; else missing+=" $s"; fi
+  for s in ${1//,/ }; do  # a name with options (fpo-tiled:image=...) is checked by its name
+    if grep -qx "${s%%:*}" <<<"$have"; then list+="${list:+,}$s"; else missing+=" $s"; fi
   done
   [[ -z "$missing" ]] || echo "$(basename "$0"): not in this build, left out:$missing" >&2
   echo "$list"
@@ -49,9 +49,26 @@ sweep() {
   shift 3
   # REFERENCES_ONLY=1: only the (slow, sampler-independent) references, made ahead of the sweeps.
   [[ -z "${REFERENCES_ONLY:-}" ]] || return 0
+  # The untiled film-wide references (fpo, ccvt) optimise one set of W H spp points per seed
+  # and spp (cached): they run in a sweep of their own, out/experiments/NAME/film-wide/, over
+  # the spp whose film set holds at most FILM_MAX_POINTS points (default 65536: ~1 min of FPO).
+  local tiled="" film="" s
+  for s in ${samplers//,/ }; do
+    case "$s" in fpo|ccvt) film+="${film:+,}$s" ;; *) tiled+="${tiled:+,}$s" ;; esac
+  done
+  local spp="${SPP:-1,2,4,8,16,32,64}"
   nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/${REF_NAME:-$name}/reference.exr" \
-    --samplers "$samplers" --seeds "${SEEDS:-4}" --spp "${SPP:-1,2,4,8,16,32,64}" "$@" \
-    -o "$OUT/$name"
+    --samplers "$tiled" --seeds "${SEEDS:-4}" --spp "$spp" "$@" -o "$OUT/$name"
   echo "$name: $OUT/$name/report.html"
   column -t -s, "$OUT/$name/summary.csv" | cut -c1-140
+  [[ -n "$film" && -n "${RES:-}" ]] || return 0
+  local pixels=$(( ${RES%x*} * ${RES#*x} )) filmspp="" k
+  for k in ${spp//,/ }; do
+    (( pixels * k <= ${FILM_MAX_POINTS:-65536} )) && filmspp+="${filmspp:+,}$k"
+  done
+  [[ -n "$filmspp" ]] || { echo "$name: film-wide $film skipped (W H spp > FILM_MAX_POINTS)"; return 0; }
+  nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/${REF_NAME:-$name}/reference.exr" \
+    --samplers "$film,sobol" --seeds "${SEEDS:-4}" --spp "$filmspp" "$@" -o "$OUT/$name/film-wide"
+  echo "$name (film-wide $film, spp $filmspp): $OUT/$name/film-wide/report.html"
+  column -t -s, "$OUT/$name/film-wide/summary.csv" | cut -c1-140
 }

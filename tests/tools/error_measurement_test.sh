@@ -92,4 +92,11 @@ expect_error "shard 1 given twice" "$TESSERA" msecurve merge shard1 shard1 shard
 [[ ! -e x/curves.csv ]] || fail "a refused merge left x/curves.csv"
 expect_error "--shard 4/3" "$TESSERA" msecurve "${SWEEP[@]}" --shard 4/3 -o y
 expect_error "--samplers sobol,nope: " "$TESSERA" msecurve "${SWEEP[@]/sobol,stratified,independent/sobol,nope}" -o y
+# a sampler with options naming a file (slashes): the crops are still written into crops/
+SET="$(cd "$(dirname "$SCENE")/../../.." && pwd)/data/tilesets/fpo-c2-complete-nt16.tset"
+nice "$TESSERA" msecurve --scene "$SCENE" --reference ref.exr --integrator ao --res 16x12 \
+  --samplers "sobol,fpo-tiled:image=$SET" --spp 1,4 --seeds 1 -o options >/dev/null 2>&1 ||
+  fail "msecurve with a sampler option naming a file failed"
+ls options/crops/fpo-tiled_image_*fpo-c2-complete-nt16.tset-4.png >/dev/null 2>&1 ||
+  fail "no crop for a sampler option naming a file"
 echo "error-measurement CLI tests: passed"
