@@ -19,8 +19,15 @@ What is exported, matching what tessera renders:
     partial transmission as a `blendbsdf` of the two;
   * emission: emissiveFactor * KHR_materials_emissive_strength as an `area` emitter. Mitsuba's
     area lights emit on the front side only, tessera's from both sides of a doubleSided
-    material: those get a second, flipped copy a hair behind them with a `null` BSDF and the
-    same emitter;
+    material: those get a second, flipped copy a hair behind them with the same emitter and,
+    for an opaque material, the same BSDF, so that a ray arriving from behind finds the back's
+    emission and reflection in one interaction, as in tessera (transmitting emitters get a
+    `null` BSDF on the copy so that rays still reach the real interface). The copy used to
+    have a `null` BSDF whatever the material: Mitsuba's path integrator counts the pass
+    through a null BSDF as a bounce, so every path that reflected off the back of a two-sided
+    light lost one bounce of its max_depth (on the Cornell box, whose light hangs 1 cm below
+    the ceiling, that made Mitsuba's image 3% darker and its variance lower: --back null keeps
+    the old export for comparison);
   * camera: the glTF camera of the default scene (first in node order, like tessera's
     --camera 0), or, when the file has none, the same default camera as tessera
     (renderer/src/camera_setup.cpp: yfov 0.8, looking along -Z at the centre of the bounds,
@@ -323,12 +330,18 @@ def default_camera(lo, hi, aspect):
     return origin, np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0]), DEFAULT_YFOV
 
 
+# tessera --filter -> Mitsuba's rfilter. tessera's Gaussian (sigma 0.5) is truncated at radius
+# 1.5 and Mitsuba's (stddev 0.5) at 2.0, both minus their value at the radius: for white noise
+# the effective number of samples per pixel differs by 5% (2.97 against 3.13 pixels' worth).
+FILTERS = {"gaussian": '<rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>',
+           "box": '<rfilter type="box"/>'}
+
 # tessera --sampler -> the Mitsuba 3 sampler built on the same idea.
 SAMPLERS = {"independent": "independent", "sobol": "ldsampler", "stratified": "stratified"}
 
 
 def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="independent",
-                 rr_depth=5, thin="plugin"):
+                 rr_depth=5, thin="plugin", filter_name="gaussian", back_bsdf_mode="bsdf"):
     """Writes out_xml (+ PLY meshes beside it); returns a short summary dict."""
     doc, buffers = load_gltf(gltf_path)
     out_dir = os.path.dirname(os.path.abspath(out_xml))
@@ -397,7 +410,10 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
             if emitter and p["double_sided"]:
                 # tessera lets a double-sided emissive material emit from both sides; Mitsuba's
                 # area emitter is one-sided. Add the back: the same triangles, flipped, moved
-                # a hair behind the surface, with a null BSDF (rays pass through it).
+                # a hair behind the surface, with the same BSDF (opaque materials: rays from
+                # behind reflect off the copy, in one bounce like tessera's) or a null BSDF
+                # (transmitting ones, or back_bsdf_mode="null": rays pass through to the real surface,
+                # which Mitsuba's path integrator counts as a bounce).
                 e0, e1 = pos[faces[:, 1]] - pos[faces[:, 0]], pos[faces[:, 2]] - pos[faces[:, 0]]
                 fn = np.cross(e0, e1)
                 fn /= np.maximum(np.linalg.norm(fn, axis=1, keepdims=True), 1e-30)
@@ -407,11 +423,14 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
                 eps = 1e-5 * max(float(np.linalg.norm(pos.max(axis=0) - pos.min(axis=0))), 1e-3)
                 back = os.path.join(mesh_dir, f"shape{len(shapes):05d}-back.ply")
                 write_ply(back, pos - eps * vn, None if nrm is None else -nrm,
-                          faces[:, ::-1].astype(np.int32))
+                          faces[:, ::-1].astype(np.int32), uvs)
                 rel = os.path.relpath(back, out_dir)
+                opaque = (1.0 - min(max(p["metallic"], 0.0), 1.0)) * p["transmission"] <= 0.0
+                back_bsdf = (bsdf_xml(p, tex, thin) if opaque and back_bsdf_mode == "bsdf"
+                             else '<bsdf type="null"/>')
                 shapes.append(f'  <shape type="ply"><string name="filename" value="{rel}"/>'
                               f'<boolean name="face_normals" value="{face_normals}"/>'
-                              f'<bsdf type="null"/>{emitter}</shape>')
+                              f'{back_bsdf}{emitter}</shape>')
                 emitters += 1
     if not shapes:
         raise ExportError(f"{gltf_path}: no triangle meshes")
@@ -440,7 +459,7 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
     <sampler type="{SAMPLERS[sampler]}"><integer name="sample_count" value="{spp}"/></sampler>
     <film type="hdrfilm">
       <integer name="width" value="{width}"/><integer name="height" value="{height}"/>
-      <rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>
+      {FILTERS[filter_name]}
     </film>
   </sensor>
 {chr(10).join(list(media.values()) + shapes)}
@@ -467,6 +486,11 @@ def main():
     ap.add_argument("--thin", default="plugin", choices=["plugin", "builtin"],
                     help="thin-walled glass as glTF's (the gltf_thin_dielectric plugin, default) "
                          "or as Mitsuba's own smooth thindielectric (to measure the difference)")
+    ap.add_argument("--filter", default="gaussian", choices=sorted(FILTERS),
+                    help="tessera's --filter (gaussian: stddev 0.5 on both sides; box: a pixel)")
+    ap.add_argument("--back", default="bsdf", choices=["bsdf", "null"],
+                    help="BSDF of the back copy of a two-sided emitter: the material's (default) "
+                         "or null (the old export: one bounce lost behind the light)")
     ap.add_argument("-o", "--output", required=True, help="Mitsuba XML scene to write")
     a = ap.parse_args()
     try:
@@ -478,7 +502,7 @@ def main():
                  f"{a.max_depth})")
     try:
         info = export_scene(a.scene, w, h, a.spp, a.max_depth, a.output, a.sampler, a.rr_depth,
-                            a.thin)
+                            a.thin, a.filter, a.back)
     except (OSError, ExportError, KeyError, json.JSONDecodeError) as e:
         sys.exit(f"mitsuba_export.py: {e}")
     print(f"{a.output}: {info['shapes']} shapes, {info['triangles']} triangles, "
