@@ -22,12 +22,13 @@ What is exported, matching what tessera renders:
     material: those get a second, flipped copy a hair behind them with the same emitter and,
     for an opaque material, the same BSDF, so that a ray arriving from behind finds the back's
     emission and reflection in one interaction, as in tessera (transmitting emitters get a
-    `null` BSDF on the copy so that rays still reach the real interface). The copy used to
-    have a `null` BSDF whatever the material: Mitsuba's path integrator counts the pass
-    through a null BSDF as a bounce, so every path that reflected off the back of a two-sided
-    light lost one bounce of its max_depth (on the Cornell box, whose light hangs 1 cm below
-    the ceiling, that made Mitsuba's image 3% darker and its variance lower: --back null keeps
-    the old export for comparison);
+    `null` BSDF on the copy). The copy used to have a `null` BSDF whatever the material: a ray
+    passing it is re-spawned by Mitsuba with its ray offset, about 1e-3 on the Cornell box,
+    while the copy lies 1e-5 of the scene's diagonal (3e-5) behind the surface, so the ray
+    started beyond the real surface and went through: the light was transparent and black
+    from behind, and the 1 cm gap between the Cornell box's light and its ceiling lost its
+    reflector (Mitsuba's image 3% darker at --max-depth 5, 5% at 40, and less noisy:
+    scripts/mitsuba_variance.py; --back null keeps the old export for comparison);
   * camera: the glTF camera of the default scene (first in node order, like tessera's
     --camera 0), or, when the file has none, the same default camera as tessera
     (renderer/src/camera_setup.cpp: yfov 0.8, looking along -Z at the centre of the bounds,
@@ -410,10 +411,10 @@ def export_scene(gltf_path, width, height, spp, max_depth, out_xml, sampler="ind
             if emitter and p["double_sided"]:
                 # tessera lets a double-sided emissive material emit from both sides; Mitsuba's
                 # area emitter is one-sided. Add the back: the same triangles, flipped, moved
-                # a hair behind the surface, with the same BSDF (opaque materials: rays from
-                # behind reflect off the copy, in one bounce like tessera's) or a null BSDF
-                # (transmitting ones, or back_bsdf_mode="null": rays pass through to the real surface,
-                # which Mitsuba's path integrator counts as a bounce).
+                # a hair behind the surface, with the same BSDF for opaque materials (rays
+                # from behind reflect off the copy). A null BSDF (transmitting materials, or
+                # back_bsdf_mode="null") is passed with Mitsuba's ray offset, which is larger
+                # than the hair: the ray then skips the real surface too.
                 e0, e1 = pos[faces[:, 1]] - pos[faces[:, 0]], pos[faces[:, 2]] - pos[faces[:, 0]]
                 fn = np.cross(e0, e1)
                 fn /= np.maximum(np.linalg.norm(fn, axis=1, keepdims=True), 1e-30)
@@ -490,7 +491,7 @@ def main():
                     help="tessera's --filter (gaussian: stddev 0.5 on both sides; box: a pixel)")
     ap.add_argument("--back", default="bsdf", choices=["bsdf", "null"],
                     help="BSDF of the back copy of a two-sided emitter: the material's (default) "
-                         "or null (the old export: one bounce lost behind the light)")
+                         "or null (the old export: rays from behind pass through the light)")
     ap.add_argument("-o", "--output", required=True, help="Mitsuba XML scene to write")
     a = ap.parse_args()
     try:
