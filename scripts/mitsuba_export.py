@@ -22,13 +22,14 @@ What is exported, matching what tessera renders:
     material: those get a second, flipped copy a hair behind them with the same emitter and,
     for an opaque material, the same BSDF, so that a ray arriving from behind finds the back's
     emission and reflection in one interaction, as in tessera (transmitting emitters get a
-    `null` BSDF on the copy). The copy used to have a `null` BSDF whatever the material: a ray
-    passing it is re-spawned by Mitsuba with its ray offset, about 1e-3 on the Cornell box,
-    while the copy lies 1e-5 of the scene's diagonal (3e-5) behind the surface, so the ray
-    started beyond the real surface and went through: the light was transparent and black
-    from behind, and the 1 cm gap between the Cornell box's light and its ceiling lost its
-    reflector (Mitsuba's image 3% darker at --max-depth 5, 5% at 40, and less noisy:
-    scripts/mitsuba_variance.py; --back null keeps the old export for comparison);
+    `null` BSDF on the copy, and rays from behind then skip their real interface too, see
+    below: not handled, no compared scene has one). The copy used to have a `null` BSDF
+    whatever the material: a ray passing it is re-spawned by Mitsuba with its ray offset,
+    about 1e-3 on the Cornell box, while the copy lies 1e-5 of the scene's diagonal (3e-5)
+    behind the surface, so the ray started beyond the real surface and went through: the
+    light was transparent and black from behind, and the 1 cm gap between the Cornell box's
+    light and its ceiling lost its reflector (Mitsuba's image 3% darker at --max-depth 5, 5%
+    at 40, and less noisy: scripts/mitsuba_variance.py; --back null keeps the old export);
   * camera: the glTF camera of the default scene (first in node order, like tessera's
     --camera 0), or, when the file has none, the same default camera as tessera
     (renderer/src/camera_setup.cpp: yfov 0.8, looking along -Z at the centre of the bounds,
