@@ -17,10 +17,12 @@
 # run 16-wide packets, AVX2 8-wide): figures measured on different CPUs are not comparable.
 #
 # Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded);
-# Mitsuba is timed around mi.render() + evaluation on a loaded scene. Mitsuba's first render
-# in a process includes JIT compilation of the kernels: it is reported apart (cold) and the
-# median is taken over the warm runs that follow. Medians of --runs runs each; the machine is
-# shared, so compare ratios measured side by side, not absolute numbers across days.
+# Mitsuba is timed around mi.render() + evaluation on a loaded scene. The runs are interleaved
+# (tessera's i-th, then Mitsuba's i-th), so both see the same drift of a shared machine.
+# Mitsuba's first render in a process includes JIT compilation of the kernels: it is reported
+# apart (cold) and the median is taken over the warm runs that follow. Medians of --runs runs
+# each; the machine is shared, so compare ratios measured side by side, not absolute numbers
+# across days.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -39,7 +41,7 @@ VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
 OUT="${BENCH_OUT:-out/bench}"
 
-usage() { sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '2,27p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scene) SCENE="$2"; shift 2 ;;
@@ -85,65 +87,65 @@ mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
   --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
 
-median() { sort -g | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
-
-# --- tessera ----------------------------------------------------------------------------------
-echo "tessera: $TOOL render $SCENE --res $RES --spp $SPP --max-depth $DEPTH --rr-depth $RR_DEPTH --threads $THREADS --sampler $SAMPLER ($RUNS runs)" >&2
-t_times=(); t_sps=(); t_rps=(); t_cpus=()
-for ((i = 0; i < RUNS; ++i)); do
-  # Also the process's CPU seconds (user + sys): less inflated by a loaded machine.
-  log="$( { TIMEFORMAT='cpu %U %S'; time "$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" \
-           --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" --threads "$THREADS" --sampler "$SAMPLER" \
-           -o "$OUT/tessera-$name.exr"; } 2>&1 )"
-  line="$(grep -E 'M samples/s' <<<"$log" | tail -1)"
-  cpu="$(grep -E '^cpu ' <<<"$log" | tail -1 | awk '{print $2 + $3}')"
-  # "<file>: WxH, N spp, sampler, integrator: T s, S M samples/s, R M rays/s"
-  t="$(sed -E 's/.*: ([0-9.]+) s, ([0-9.]+) M samples\/s, ([0-9.]+) M rays\/s.*/\1 \2 \3/' <<<"$line")"
-  read -r tt ts tr <<<"$t"
-  [[ "$tt" =~ ^[0-9.]+$ ]] || { echo "bench-mitsuba.sh: unexpected tessera output: $line" >&2; exit 1; }
-  t_times+=("$tt"); t_sps+=("$ts"); t_rps+=("$tr"); t_cpus+=("$cpu")
-  echo "  run $((i + 1)): $tt s, $ts M samples/s, $tr M rays/s, process CPU $cpu s" >&2
-done
-T_MED="$(printf '%s\n' "${t_times[@]}" | median)"
-T_SPS="$(printf '%s\n' "${t_sps[@]}" | median)"
-T_RPS="$(printf '%s\n' "${t_rps[@]}" | median)"
-T_CPU="$(printf '%s\n' "${t_cpus[@]}" | median)"
-
-# --- Mitsuba ----------------------------------------------------------------------------------
-echo "mitsuba: $VARIANT, $OUT/mitsuba/$name.xml, $THREADS threads (1 cold + $RUNS warm runs)" >&2
-M_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/mitsuba-$name.exr" <<'EOF'
-import sys, time
+# --- both, interleaved ---------------------------------------------------------------------------
+# One Python process loads the Mitsuba scene once; then run i is tessera's i-th render (a child
+# process) followed by Mitsuba's i-th warm render, so that the load of the shared machine drifts
+# over both alike. Mitsuba's cold render (JIT compilation) comes first and is reported apart.
+T_ARGS=("$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH"
+        --threads "$THREADS" --sampler "$SAMPLER" -o "$OUT/tessera-$name.exr")
+echo "tessera: ${T_ARGS[*]}" >&2
+echo "mitsuba: $VARIANT, $OUT/mitsuba/$name.xml, $THREADS threads (1 cold + $RUNS warm runs, interleaved with tessera's)" >&2
+R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/mitsuba-$name.exr" "${T_ARGS[@]}" <<'EOF'
+import re, resource, subprocess, sys, time
 import mitsuba as mi
 import drjit as dr
 xml, variant, threads, runs, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
+tessera = sys.argv[6:]
 mi.set_variant(variant)
 dr.set_thread_count(threads)
 sys.path.insert(0, "scripts")
 import mitsuba_gltf  # the glTF plugins the export may use (thin-walled glass)
 mitsuba_gltf.register()
 scene = mi.load_file(xml)
-times, cpus = [], []
-for i in range(runs + 1):
+def mitsuba_run(i):
     t0, c0 = time.perf_counter(), time.process_time()
     img = mi.render(scene, seed=i)
     dr.eval(img)
     dr.sync_thread()
-    times.append(time.perf_counter() - t0)
-    cpus.append(time.process_time() - c0)  # all threads of the process
-    print(f"  run {'cold' if i == 0 else i}: {times[-1]:.3f} s, CPU {cpus[-1]:.3f} s",
+    return img, time.perf_counter() - t0, time.process_time() - c0  # CPU: all threads
+def tessera_run():
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    p = subprocess.run(tessera, capture_output=True, text=True)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        sys.exit(f"bench-mitsuba.sh: tessera failed: {p.stderr.strip()}")
+    # "<file>: WxH, N spp, sampler, integrator: T s, S M samples/s, R M rays/s"
+    m = re.findall(r": ([0-9.]+) s, ([0-9.]+) M samples/s, ([0-9.]+) M rays/s", p.stdout + p.stderr)
+    if not m:
+        sys.exit(f"bench-mitsuba.sh: unexpected tessera output: {p.stdout + p.stderr}")
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+    return [float(v) for v in m[-1]] + [cpu]
+img, wall, cpu = mitsuba_run(0)
+print(f"  mitsuba cold: {wall:.3f} s, CPU {cpu:.3f} s", file=sys.stderr)
+mcold, T, M = wall, [], []
+for i in range(1, runs + 1):
+    T.append(tessera_run())
+    img, wall, cpu = mitsuba_run(i)
+    M.append((wall, cpu))
+    print(f"  run {i}: tessera {T[-1][0]:.3f} s ({T[-1][1]:.3f} M samples/s, {T[-1][2]:.2f} M "
+          f"rays/s, process CPU {T[-1][3]:.3f} s) | mitsuba {wall:.3f} s, CPU {cpu:.3f} s",
           file=sys.stderr)
-mi.util.write_bitmap(out, img)
-print(mi.__version__, " ".join(f"{t:.4f}" for t in times), "|",
-      " ".join(f"{c:.4f}" for c in cpus[1:]))
+mi.util.write_bitmap(out, img, write_async=False)
+def med(v):
+    v = sorted(v)
+    return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
+ratios = [m[1] / t[3] for t, m in zip(T, M)]  # CPU, per interleaved pair
+print(" ".join(f"{med([t[k] for t in T]):.4f}" for k in range(4)), mi.__version__,
+      f"{mcold:.4f} {med([m[0] for m in M]):.4f} {med([m[1] for m in M]):.4f}",
+      f"{min(ratios):.3f} {max(ratios):.3f}")
 EOF
 )"
-M_VERSION="${M_OUT%% *}"
-M_TIMES="${M_OUT#* }"
-read -r -a m_all <<<"${M_TIMES%%|*}"
-read -r -a m_cpu <<<"${M_TIMES#*|}"
-M_CPU="$(printf '%s\n' "${m_cpu[@]}" | median)"
-M_COLD="${m_all[0]}"
-M_MED="$(printf '%s\n' "${m_all[@]:1}" | median)"
+read -r T_MED T_SPS T_RPS T_CPU M_VERSION M_COLD M_MED M_CPU R_MIN R_MAX <<<"$R_OUT"
 
 # --- report -----------------------------------------------------------------------------------
 CPU_MODEL="$(grep -m1 '^model name' /proc/cpuinfo | sed 's/.*: //' || true)"
@@ -167,10 +169,11 @@ awk -v scene="$SCENE" -v res="$RES" -v spp="$SPP" -v depth="$DEPTH" -v threads="
     -v runs="$RUNS" -v tmed="$T_MED" -v tsps="$T_SPS" -v trps="$T_RPS" -v mmed="$M_MED" \
     -v mcold="$M_COLD" -v samples="$SAMPLES" -v variant="$VARIANT" -v mver="$M_VERSION" \
     -v tcpu="$T_CPU" -v mcpu="$M_CPU" -v sampler="$SAMPLER" -v rrdepth="$RR_DEPTH" \
+    -v rmin="$R_MIN" -v rmax="$R_MAX" \
     -v cpu="${CPU_MODEL:-unknown}" -v vector="$VECTOR" -v cores="$(nproc)" 'BEGIN {
   printf "CPU %s (%s cores visible), widest vector extension %s\n", cpu, cores, vector
   printf "scene %s, %s, %d spp, max depth %d, rr depth %d, %d threads, sampler %s, median of %d runs\n", scene, res, spp, depth, rrdepth, threads, sampler, runs
   printf "  tessera            %8.3f s  %6.3f M samples/s  %6.2f M rays/s  CPU %.3f s (whole process)\n", tmed, tsps, trps, tcpu
   printf "  mitsuba %-11s%8.3f s  %6.3f M samples/s  CPU %.3f s (render only; cold, with JIT: %.3f s; mitsuba %s)\n", variant, mmed, samples / mmed / 1e6, mcpu, mcold, mver
-  printf "  ratio mitsuba/tessera: wall time %.2f, CPU time %.2f (above 1: tessera is faster)\n", mmed / tmed, mcpu / tcpu
+  printf "  ratio mitsuba/tessera: wall time %.2f, CPU time %.2f (above 1: tessera is faster; CPU ratio of the interleaved pairs %.2f-%.2f)\n", mmed / tmed, mcpu / tcpu, rmin, rmax
 }'
