@@ -41,7 +41,7 @@ VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
 OUT="${BENCH_OUT:-out/bench}"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scene) SCENE="$2"; shift 2 ;;
