@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Per-pixel variance and bias of tessera and Mitsuba 3 at equal settings (issue 13).
 
-    .venv-mitsuba/bin/python scripts/mitsuba_variance.py [--scene scenes/cornell-box/cornell_box.gltf]
-        [--res 64x64] [--spp 16] [--seeds 16] [--max-depth 5] [--rr-depth 5]
-        [--filter gaussian|box] [--sampler independent] [--tessera-arg=--light-sampler=bvh ...]
-        [--mitsuba-xml-sub OLD=NEW ...] [-o out/mitsuba-variance/NAME]
+    .venv-mitsuba/bin/python scripts/mitsuba_variance.py
+        [--scene scenes/cornell-box/cornell_box.gltf] [--res 64x64] [--spp 16] [--seeds 16] [--max-depth 5] [--rr-depth 5]
+        [--filter gaussian|box] [--sampler independent] [--back bsdf|null]
+        [--tessera-arg=--light-sampler=bvh ...] [--mitsuba-xml-sub OLD=NEW ...]
+        [-o out/mitsuba-variance/NAME]
 
 Renders the scene SEEDS times with each renderer (tessera: `tessera render --seed k`, Mitsuba:
 `mi.render(scene, seed=k)` on the export of scripts/mitsuba_export.py, llvm_ad_rgb) and reports,
