@@ -64,7 +64,9 @@ def main():
     ap.add_argument("--max-depth", type=int, default=5)
     ap.add_argument("--rr-depth", type=int, default=5)
     ap.add_argument("--filter", default="gaussian", choices=["gaussian", "box"])
-    ap.add_argument("--sampler", default="independent")
+    ap.add_argument("--sampler", default="independent",
+                    choices=["independent", "sobol", "stratified"],
+                    help="tessera's --sampler (Mitsuba: its counterpart, mitsuba_export.py)")
     ap.add_argument("--back", default="bsdf", choices=["bsdf", "null"],
                     help="mitsuba_export.py --back: the back copy of a two-sided emitter")
     ap.add_argument("--tessera-arg", action="append", default=[],
@@ -96,8 +98,11 @@ def main():
 
     # --- Mitsuba
     xml_path = os.path.join(a.out, "scene.xml")
-    mitsuba_export.export_scene(a.scene, w, h, a.spp, a.max_depth, xml_path, a.sampler,
-                                a.rr_depth, filter_name=a.filter, back_bsdf_mode=a.back)
+    try:
+        mitsuba_export.export_scene(a.scene, w, h, a.spp, a.max_depth, xml_path, a.sampler,
+                                    a.rr_depth, filter_name=a.filter, back_bsdf_mode=a.back)
+    except (OSError, ValueError, mitsuba_export.ExportError) as e:
+        sys.exit(f"mitsuba_variance.py: --scene {a.scene}: {e}")
     xml = open(xml_path).read()
     for sub in a.mitsuba_xml_sub:
         pattern, _, text = sub.partition("=")
