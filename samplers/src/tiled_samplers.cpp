@@ -13,9 +13,11 @@
 // (pixel, dimension) and kept while the pixel is rendered.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include "sampler_base.h"
 #include "tessera/samplers/film_point_set.h"
@@ -271,6 +273,7 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
             cachedPixel_ = pixel_;
             cacheValid_ = true;
             latinSets_.clear();
+            for (Dimension& dim : dimensions_) dim.set.reset(), dim.pairing.clear(), dim.strata.clear();
         }
     }
     Point2f GetPixel2D() override {
@@ -279,21 +282,20 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
     }
     // Jittered strata over the set's size m, shuffled: (stratum + jitter) / m, computed with a
     // multiplication (the render asks for several 1D values per bounce).
-    float Sample1D(int d) const {
+    float Sample1D(int d) {
         const int n = Count();
         const uint32_t m = static_cast<uint32_t>(SetSize(d, n));
         const uint32_t i = static_cast<uint32_t>(SetIndex(d, sampleIndex_ % n));
         const uint64_t h = DimensionHash(d);
-        const uint32_t stratum = PermutationElement(i, m, static_cast<uint32_t>(h));
+        const uint32_t stratum = Shuffle(d, &Dimension::strata, m, h)[i];
         const double jitter = HashToDouble(MixBits(h + kGolden2 * uint64_t(i + 1)));
         return ToFloat((stratum + jitter) * (1.0 / m));
     }
     Point2f Sample2D(int d) {
         const int n = Count();
         const uint64_t h = DimensionHash(d);
-        const int i = static_cast<int>(PermutationElement(static_cast<uint32_t>(sampleIndex_ % n),
-                                                          static_cast<uint32_t>(n),
-                                                          static_cast<uint32_t>(h >> 32)));
+        const int i = static_cast<int>(
+            Shuffle(d, &Dimension::pairing, static_cast<uint32_t>(n), h >> 32)[sampleIndex_ % n]);
         const int m = SetSize(d, n), j = SetIndex(d, i);
         if (latinize_) {
             const std::vector<Point2d>& set = LatinSet(d, m, h);
@@ -303,10 +305,37 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
             const PartitionPlan plan = PlanFor(n, splits_);
             if (plan.table) return ToFloat2(PartitionPoint(plan, h, i, split_));
         }
-        return ToFloat2(ToroidalTiledSet(SetFor(m), m, h).Point(j));
+        return ToFloat2(SetOf(d, m, h).Point(j));
     }
 
   private:
+    // Per dimension of the current pixel, kept while the pixel is rendered (its n samples ask
+    // for the same things n times): the toroidal set of a pair (m points, key h), the pairing
+    // of image samples with its points and the order of the 1D strata. Both orders are
+    // Fisher-Yates shuffles seeded from the dimension's hash: a few nanoseconds per element,
+    // where a cycle-walking permutation per element cost a third of the sampler's time.
+    struct Dimension {
+        std::optional<ToroidalTiledSet> set;
+        std::vector<uint32_t> pairing, strata;
+    };
+    static constexpr int kCachedDimensions = 128;
+    const ToroidalTiledSet& SetOf(int d, int m, uint64_t h) {
+        std::optional<ToroidalTiledSet>& set =
+            d >= 0 && d < kCachedDimensions ? dimensions_[size_t(d)].set : scratch_.set;
+        if (!set || set->Size() != m || d >= kCachedDimensions) set.emplace(SetFor(m), m, h);
+        return *set;
+    }
+    const uint32_t* Shuffle(int d, std::vector<uint32_t> Dimension::*which, uint32_t n, uint64_t key) {
+        const bool cached = d >= 0 && d < kCachedDimensions;
+        std::vector<uint32_t>& v = (cached ? dimensions_[size_t(d)] : scratch_).*which;
+        if (!cached || v.size() != n) {
+            v.resize(n);
+            for (uint32_t k = 0; k < n; ++k) v[k] = k;
+            tiling::SplitMix64 rng(MixBits(key ^ 0x5851f42d4c957f2dull));
+            for (uint32_t k = n; k > 1; --k) std::swap(v[k - 1], v[size_t(rng.Below(k))]);
+        }
+        return v.data();
+    }
     int ImagePoints(Point2i pixel, std::vector<Point2f>* out) const {
         return filmSet_ ? filmSet_->PixelPoints(pixel, out) : film_.PixelPoints(pixel, out);
     }
@@ -443,6 +472,8 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
         std::vector<Point2d> points;
     };
     std::vector<LatinEntry> latinSets_;
+    std::array<Dimension, kCachedDimensions> dimensions_;
+    Dimension scratch_;  // dimensions beyond the cache
 };
 
 bool ParseOnOff(const std::string& v, bool* out) {
