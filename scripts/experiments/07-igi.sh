@@ -7,7 +7,9 @@
 source "$(dirname "$0")/common.sh"
 RES="${RES:-64x64}"
 scene="$ROOT/scenes/cornell-box/cornell_box.gltf"
-samplers="$(available_samplers "$ALL_SAMPLERS")"
+# Without the untiled fpo and ccvt: their further dimensions (the VPL origins here) are the
+# tiled samplers', only their image plane differs, and a film set per seed and spp costs minutes.
+samplers="$(available_samplers "${ALL_SAMPLERS/,fpo,ccvt/}")"
 igi=(--integrator igi --igi-paths 128 --max-depth 5 --res "$RES")
 mkdir -p "$OUT/igi-vs-igi" "$OUT/igi-vs-path"
 [[ -f "$OUT/igi-vs-igi/reference.exr" ]] ||
