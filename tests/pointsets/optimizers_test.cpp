@@ -348,6 +348,53 @@ TEST(Fpo, RestrictedTileFrameReachesTheTarget) {
     for (size_t i = t.fixed; i < p.size(); ++i) EXPECT_FALSE(t.region.Contains(p[i])) << i;
 }
 
+// The flat triangulation (the default once CGAL's is 1-sheeted) gives the same points, bit
+// for bit, as CGAL's throughout: every variant, plain and restricted (fixed points, a
+// disallowed region with ghost vertices), and a set too small for the flat one (CGAL only).
+TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
+    struct Case {
+        size_t n;
+        uint64_t seed;
+        FpoVariant variant;
+    };
+    for (Case c : {Case{1000, 3, FpoVariant::Hybrid}, Case{500, 4, FpoVariant::Global},
+                   Case{500, 5, FpoVariant::Local}, Case{40, 6, FpoVariant::Hybrid},
+                   Case{12, 7, FpoVariant::Global}}) {
+        auto a = RandomPoints(c.n, c.seed), b = a;
+        FpoOptions o;
+        o.variant = c.variant;
+        o.maxIterations = 60;
+        FpoResult ra, rb;
+        std::string e;
+        ASSERT_TRUE(FarthestPointOptimize(a, o, &ra, &e)) << e;
+        o.flatTriangulation = false;
+        ASSERT_TRUE(FarthestPointOptimize(b, o, &rb, &e)) << e;
+        EXPECT_EQ(a, b) << c.n;
+        EXPECT_EQ(ra.iterations, rb.iterations) << c.n;
+        EXPECT_EQ(ra.mindist, rb.mindist) << c.n;
+        EXPECT_GT(ra.iterations, 3) << c.n;
+    }
+    auto reference = RandomPoints(256, 31);
+    std::string e;
+    ASSERT_TRUE(FarthestPointOptimize(reference, FpoOptions(), nullptr, &e)) << e;
+    TileFrame t = MakeTileFrame(reference, 0.925, 32);
+    for (FpoVariant v : {FpoVariant::Hybrid, FpoVariant::Global}) {
+        auto a = t.points, b = t.points;
+        FpoOptions o;
+        o.variant = v;
+        o.fixedCount = t.fixed;
+        o.disallowed = &t.region;
+        o.maxIterations = 40;
+        ASSERT_TRUE(FarthestPointOptimize(a, o, nullptr, &e)) << e;
+        o.flatTriangulation = false;
+        ASSERT_TRUE(FarthestPointOptimize(b, o, nullptr, &e)) << e;
+        EXPECT_EQ(a, b);
+        size_t moved = 0;
+        for (size_t i = t.fixed; i < a.size(); ++i) moved += !(a[i] == t.points[i]);
+        EXPECT_GT(moved, (a.size() - t.fixed) / 2);
+    }
+}
+
 TEST(Region, AreaOfOverlappingWrappedPolygons) {
     // An octagon across the torus corner (wraps into four pieces) and a rectangle overlapping it.
     double edge = 0.2;

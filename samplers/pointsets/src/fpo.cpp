@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "periodic_delaunay.h"
+#include "torus_delaunay.h"
 #include "torus.h"
 
 namespace tessera::pointsets {
@@ -14,6 +15,7 @@ namespace tessera::pointsets {
 using detail::Circumcircle;
 using detail::PeriodicDelaunay;
 using detail::StarTriangle;
+using detail::TorusDelaunay;
 
 namespace {
 
@@ -56,6 +58,10 @@ class Optimizer {
         }
         if (!dt_.Build(all, error)) return false;
         total_ = int(all.size());
+        // The flat triangulation takes over once CGAL's is 1-sheeted with small circles (any
+        // well-spread set of more than a few dozen points); CGAL stays for the rest.
+        std::vector<detail::ExportedFace> faces;
+        flat_ = options_.flatTriangulation && dt_.Export(&faces) && flatDt_.Init(all, faces, d);
         FpoResult res;
         auto measure = [&](int it) {
             FpoIterationStats s;
@@ -108,7 +114,7 @@ class Optimizer {
             if (global && options_.variant == FpoVariant::Hybrid && gain < options_.hybridSwitchGain)
                 global = false;
         }
-        for (int i = 0; i < n_; ++i) points_[i] = dt_.Position(i);
+        for (int i = 0; i < n_; ++i) points_[i] = Position(i);
         res.iterations = it;
         res.mindist = last.mindist;
         res.avgMindist = last.avgMindist;
@@ -117,8 +123,16 @@ class Optimizer {
     }
 
   private:
-    bool Allowed(Point2d c) const {
-        return !options_.disallowed || !options_.disallowed->Contains(c);
+    // The triangulation in use: the flat one while it can, else CGAL's.
+    Point2d Position(int i) const { return flat_ ? flatDt_.Position(i) : dt_.Position(i); }
+    bool Present(int i) const { return flat_ ? flatDt_.Present(i) : dt_.Present(i); }
+    void Ring(int i, std::vector<int>* index, double* nearest2) const {
+        if (flat_) flatDt_.Ring(i, index, nearest2);
+        else dt_.Ring(i, index, nearest2);
+    }
+    double BestCircle(const std::vector<int>& vertices, Point2d* centre, int* hint) const {
+        return flat_ ? flatDt_.BestCircle(vertices, centre, hint)
+                     : dt_.BestCircle(vertices, options_.disallowed, centre, hint);
     }
 
     // Over the points being optimised (restricted: the movable ones; their nearest neighbour
@@ -129,7 +143,7 @@ class Optimizer {
         if (first >= n_) first = 0;
         for (int i = first; i < n_; ++i) {
             double best;
-            dt_.Ring(i, &ringIndex_, &best);
+            Ring(i, &ringIndex_, &best);
             best = std::sqrt(best);
             mn = std::min(mn, best);
             sum += best;
@@ -142,7 +156,7 @@ class Optimizer {
         Point2d c;
         int hint;
         one_[0] = v;
-        double r2 = dt_.BestCircle(one_, options_.disallowed, &c, &hint);
+        double r2 = BestCircle(one_, &c, &hint);
         ++stamp_[v];
         if (r2 > 0) heap_.push({r2, v, stamp_[v]});
     }
@@ -151,10 +165,74 @@ class Optimizer {
         stamp_.assign(total_, 0);
         heap_ = {};
         for (int v = 0; v < total_; ++v)
-            if (dt_.Present(v)) Push(v);
+            if (Present(v)) Push(v);
+    }
+
+    // The flat triangulation cannot go on (never seen for well-spread sets): CGAL's takes over
+    // from the current positions (the same triangulation, so the same result follows).
+    void LeaveFlat(bool global) {
+        std::vector<Point2d> all(total_);
+        for (int v = 0; v < total_; ++v) all[v] = flatDt_.Position(v);
+        std::string error;
+        dt_.Build(all, &error);
+        flat_ = false;
+        if (global) BuildHeap();
     }
 
     void MovePoint(int i, bool global) {
+        if (flat_) {
+            if (!global) {
+                bool moved;
+                if (flatDt_.LocalMove(i, &moved)) return;
+            } else if (MoveGlobalFlat(i)) {
+                return;
+            }
+            LeaveFlat(global);
+        }
+        MovePointCgal(i, global);
+    }
+
+    // The global step on the flat triangulation; false: it could not proceed (i is then
+    // back where it was).
+    bool MoveGlobalFlat(int i) {
+        Point2d x = flatDt_.Position(i);
+        double dx2;
+        flatDt_.Ring(i, &ring_, &dx2);
+        if (!flatDt_.Remove(i)) return false;
+        double best = dx2;
+        Point2d target = x;
+        int hint = ring_[0];
+        for (int r : ring_) Push(r);
+        while (!heap_.empty()) {
+            HeapEntry e = heap_.top();
+            if (e.stamp != stamp_[e.vertex] || !flatDt_.Present(e.vertex)) {
+                heap_.pop();
+                continue;
+            }
+            if (e.radius2 > best) {
+                one_[0] = e.vertex;
+                Point2d c;
+                int h;
+                best = flatDt_.BestCircle(one_, &c, &h);
+                target = c, hint = e.vertex;
+            }
+            break;
+        }
+        bool coincides = false;
+        bool moved = !(target == x) && flatDt_.Insert(i, target, hint, &coincides);
+        if (!moved && !(target == x) && !coincides) {  // the flat triangulation gave up
+            flatDt_.Insert(i, x, ring_[0], &coincides);
+            return false;
+        }
+        if (!moved && !flatDt_.Insert(i, x, ring_[0], &coincides)) return false;
+        Push(i);
+        flatDt_.Ring(i, &ring_, &dx2);
+        for (int r : ring_) Push(r);
+        if (heap_.size() > size_t(8 * total_ + 64)) BuildHeap();
+        return true;
+    }
+
+    void MovePointCgal(int i, bool global) {
         Point2d x = dt_.Position(i);
         double dx2;
         dt_.Ring(i, &ring_, &dx2);
@@ -202,6 +280,8 @@ class Optimizer {
     int total_ = 0;  // vertices: the n points, then the ghosts
     bool restricted_ = false;
     PeriodicDelaunay dt_;
+    TorusDelaunay flatDt_;
+    bool flat_ = false;
     std::priority_queue<HeapEntry> heap_;
     std::vector<uint32_t> stamp_;
     std::vector<int> ringIndex_, ring_, one_ = std::vector<int>(1);

@@ -35,6 +35,7 @@ struct VisitStamp {
     Point2d centre{0, 0};  // wrapped into [0,1)^2
     const void* corner[3] = {nullptr, nullptr, nullptr};
     int offset[3] = {0, 0, 0};
+    int id = 0;  // index in Export
 };
 using Fb = CGAL::Triangulation_face_base_with_info_2<VisitStamp, Gt,
                                                      CGAL::Periodic_2_triangulation_face_base_2<Gt>>;
@@ -166,9 +167,10 @@ void PeriodicDelaunay::Ring(int i, std::vector<int>* index, double* nearest2) co
     do {
         Face_handle f = fc;
         int k = f->index(v), c = (k + 1) % 3;
-        CgalPoint pk = m.tr.point(f, k), pc = m.tr.point(f, c);
-        double dx = pc.x() - pk.x(), dy = pc.y() - pk.y();
-        best = std::min(best, dx * dx + dy * dy);
+        auto pk = m.tr.periodic_point(f, k), pc = m.tr.periodic_point(f, c);
+        double d2 = UnwrappedDistance2({pk.first.x(), pk.first.y()}, pk.second.x(), pk.second.y(),
+                                       {pc.first.x(), pc.first.y()}, pc.second.x(), pc.second.y());
+        best = std::min(best, d2);
         index->push_back(m.Original(f->vertex(c))->info());
     } while (++fc != done);
     *nearest2 = best;
@@ -198,22 +200,44 @@ double PeriodicDelaunay::BestCircle(const std::vector<int>& vertices,
                 same = info.corner[k] == &*f->vertex(k) && info.offset[k] == f->offset(k);
             if (!same) {
                 for (int k = 0; k < 3; ++k) info.corner[k] = &*f->vertex(k), info.offset[k] = f->offset(k);
-                CgalPoint a = m.tr.point(f, 0), b = m.tr.point(f, 1), c = m.tr.point(f, 2);
-                Point2d cc;
+                int vi[3], ox[3], oy[3];
+                Point2d p[3];
+                for (int k = 0; k < 3; ++k) {
+                    auto pp = m.tr.periodic_point(f, k);
+                    vi[k] = m.Original(f->vertex(k))->info();
+                    p[k] = {pp.first.x(), pp.first.y()};
+                    ox[k] = pp.second.x(), oy[k] = pp.second.y();
+                }
+                Point2d w;
                 double r2;
                 info.state = -1;
-                if (Circumcircle({a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}, &cc, &r2)) {
-                    Point2d w{cc.x - std::floor(cc.x), cc.y - std::floor(cc.y)};
-                    if (w.x >= 1) w.x = 0;
-                    if (w.y >= 1) w.y = 0;
-                    if (!(disallowed && disallowed->Contains(w))) info.state = 1, info.r2 = r2, info.centre = w;
-                }
+                if (CanonicalCircle(vi, p, ox, oy, &w, &r2) && !(disallowed && disallowed->Contains(w)))
+                    info.state = 1, info.r2 = r2, info.centre = w;
             }
-            if (info.state < 0 || info.r2 <= best) continue;
+            if (info.state < 0 || !(best < 0 || BetterCircle(info.r2, info.centre, best, *centre))) continue;
             best = info.r2, *centre = info.centre, *hint = i;
         } while (++fc != done);
     }
     return best;
+}
+
+bool PeriodicDelaunay::Export(std::vector<ExportedFace>* faces) const {
+    const Impl& m = *impl_;
+    faces->clear();
+    if (!m.tr.is_1_cover()) return false;
+    int id = 0;
+    for (auto f = m.tr.faces_begin(); f != m.tr.faces_end(); ++f) f->info().id = id++;
+    for (auto f = m.tr.faces_begin(); f != m.tr.faces_end(); ++f) {
+        ExportedFace e;
+        for (int k = 0; k < 3; ++k) {
+            auto pp = m.tr.periodic_point(f, k);
+            e.v[k] = m.Original(f->vertex(k))->info();
+            e.nb[k] = f->neighbor(k)->info().id;
+            e.ox[k] = pp.second.x(), e.oy[k] = pp.second.y();
+        }
+        faces->push_back(e);
+    }
+    return true;
 }
 
 void PeriodicDelaunay::Remove(int i) {

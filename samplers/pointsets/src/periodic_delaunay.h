@@ -4,6 +4,7 @@
 // translation unit only. Vertices keep the index of the point they were built from; a vertex
 // can be removed and re-inserted elsewhere under the same index (what FPO does).
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,15 @@ using samplers::Point2d;
 struct StarTriangle {
     int index[3];
     Point2d p[3];
+};
+
+// One face of the triangulation: corner vertices (counter-clockwise), the neighbour opposite
+// each corner (an index into the exported list) and each corner's unwrap offset (corner k
+// lies at the vertex's canonical position + (ox[k], oy[k])).
+struct ExportedFace {
+    int v[3];
+    int nb[3];
+    int ox[3], oy[3];
 };
 
 class PeriodicDelaunay {
@@ -58,6 +68,10 @@ class PeriodicDelaunay {
     // `hint` (-1: none). Returns false if p coincides with an existing vertex (nothing done).
     bool Insert(int i, Point2d p, int hint);
 
+    // The triangulation as flat faces (see ExportedFace), for TorusDelaunay. Returns false
+    // unless CGAL's triangulation is 1-sheeted.
+    bool Export(std::vector<ExportedFace>* faces) const;
+
   private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
@@ -75,6 +89,41 @@ inline bool Circumcircle(const Point2d& a, const Point2d& b, const Point2d& c, P
     *centre = {a.x + ux, a.y + uy};
     *radius2 = ux * ux + uy * uy;
     return true;
+}
+
+// The circumcircle FPO uses, computed the same way whatever the face's corner order or
+// unwrapping (so the CGAL and the flat triangulation agree bit for bit): from the corner with
+// the smallest vertex index at its canonical position, the others in counter-clockwise order
+// unwrapped by their offsets relative to it. The centre is wrapped into [0,1)^2.
+inline bool CanonicalCircle(const int v[3], const Point2d p[3], const int ox[3], const int oy[3],
+                            Point2d* centre, double* radius2) {
+    int a = 0;
+    if (v[1] < v[a]) a = 1;
+    if (v[2] < v[a]) a = 2;
+    int b = (a + 1) % 3, c = (a + 2) % 3;
+    Point2d pb{p[b].x + double(ox[b] - ox[a]), p[b].y + double(oy[b] - oy[a])};
+    Point2d pc{p[c].x + double(ox[c] - ox[a]), p[c].y + double(oy[c] - oy[a])};
+    Point2d cc;
+    if (!Circumcircle(p[a], pb, pc, &cc, radius2)) return false;
+    Point2d w{cc.x - std::floor(cc.x), cc.y - std::floor(cc.y)};
+    if (w.x >= 1) w.x = 0;
+    if (w.y >= 1) w.y = 0;
+    *centre = w;
+    return true;
+}
+
+// Squared distance from vertex p (canonical position, offset op) to q (offset oq), the same
+// arithmetic in both triangulations.
+inline double UnwrappedDistance2(Point2d p, int opx, int opy, Point2d q, int oqx, int oqy) {
+    double dx = (q.x + double(oqx - opx)) - p.x, dy = (q.y + double(oqy - opy)) - p.y;
+    return dx * dx + dy * dy;
+}
+
+// The order of candidate circles in BestCircle: the larger radius, ties to the smaller centre
+// (lexicographically), so the answer does not depend on the order the faces are visited in.
+inline bool BetterCircle(double r2, Point2d c, double bestR2, Point2d bestC) {
+    if (r2 != bestR2) return r2 > bestR2;
+    return c.x < bestC.x || (c.x == bestC.x && c.y < bestC.y);
 }
 
 }  // namespace tessera::pointsets::detail

@@ -50,6 +50,10 @@ struct FpoOptions {
     double restrictedMinGain = 1e-3;
     size_t fixedCount = 0;                        // the first points are not moved
     const DisallowedRegion* disallowed = nullptr;  // moved points never enter it
+    // The inner loop runs on a flat toroidal triangulation of tessera's own once CGAL's is
+    // 1-sheeted (faster, the same result bit for bit); false: CGAL's throughout (the
+    // reference the flat one is tested against).
+    bool flatTriangulation = true;
 };
 
 struct FpoIterationStats {
