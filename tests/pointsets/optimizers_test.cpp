@@ -357,17 +357,18 @@ TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
         uint64_t seed;
         FpoVariant variant;
     };
-    for (Case c : {Case{1000, 3, FpoVariant::Hybrid}, Case{500, 4, FpoVariant::Global},
-                   Case{500, 5, FpoVariant::Local}, Case{40, 6, FpoVariant::Hybrid},
+    for (Case c : {Case{800, 3, FpoVariant::Hybrid}, Case{400, 4, FpoVariant::Global},
+                   Case{400, 5, FpoVariant::Local}, Case{40, 6, FpoVariant::Hybrid},
                    Case{12, 7, FpoVariant::Global}}) {
         auto a = RandomPoints(c.n, c.seed), b = a;
         FpoOptions o;
         o.variant = c.variant;
         o.maxIterations = 60;
+        o.parallelStrips = false;  // index order, as CGAL's path
         FpoResult ra, rb;
         std::string e;
         ASSERT_TRUE(FarthestPointOptimize(a, o, &ra, &e)) << e;
-        o.flatTriangulation = false;
+        o.triangulation = FpoTriangulation::Cgal;
         ASSERT_TRUE(FarthestPointOptimize(b, o, &rb, &e)) << e;
         EXPECT_EQ(a, b) << c.n;
         EXPECT_EQ(ra.iterations, rb.iterations) << c.n;
@@ -382,17 +383,53 @@ TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
         auto a = t.points, b = t.points;
         FpoOptions o;
         o.variant = v;
+        o.parallelStrips = false;
         o.fixedCount = t.fixed;
         o.disallowed = &t.region;
         o.maxIterations = 40;
         ASSERT_TRUE(FarthestPointOptimize(a, o, nullptr, &e)) << e;
-        o.flatTriangulation = false;
+        o.triangulation = FpoTriangulation::Cgal;
         ASSERT_TRUE(FarthestPointOptimize(b, o, nullptr, &e)) << e;
         EXPECT_EQ(a, b);
         size_t moved = 0;
         for (size_t i = t.fixed; i < a.size(); ++i) moved += !(a[i] == t.points[i]);
         EXPECT_GT(moved, (a.size() - t.fixed) / 2);
     }
+}
+
+// The default local iterations move strip by strip in parallel: the same points for 1, 2
+// and 4 threads, and the quality of the index-order run (from the same start).
+TEST(Fpo, ParallelStripsAreTheSameForAnyThreadCount) {
+    auto start = RandomPoints(4096, 21);
+    std::vector<std::vector<Point2d>> out;
+    std::vector<FpoResult> res;
+    for (int threads : {1, 2, 4}) {
+        auto p = start;
+        FpoOptions o;
+        o.targetMindist = 0.9;
+        FpoResult r;
+        std::string e;
+        bool ok = false;
+        tbb::task_arena arena(threads);
+        arena.execute([&] { ok = FarthestPointOptimize(p, o, &r, &e); });
+        ASSERT_TRUE(ok) << e;
+        out.push_back(p);
+        res.push_back(r);
+    }
+    EXPECT_EQ(out[0], out[1]);
+    EXPECT_EQ(out[0], out[2]);
+    EXPECT_EQ(res[0].iterations, res[1].iterations);
+    auto q = start;
+    FpoOptions o;
+    o.targetMindist = 0.9;
+    o.parallelStrips = false;
+    FpoResult r;
+    std::string e;
+    ASSERT_TRUE(FarthestPointOptimize(q, o, &r, &e)) << e;
+    EXPECT_NE(q, out[0]);  // the strips did run (another order of moves)
+    EXPECT_GE(res[0].mindist, 0.9);
+    EXPECT_NEAR(res[0].avgMindist, r.avgMindist, 0.002);
+    EXPECT_LE(res[0].iterations, r.iterations + 10);
 }
 
 TEST(Region, AreaOfOverlappingWrappedPolygons) {

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <queue>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include "periodic_delaunay.h"
 #include "torus_delaunay.h"
 #include "torus.h"
@@ -61,7 +64,9 @@ class Optimizer {
         // The flat triangulation takes over once CGAL's is 1-sheeted with small circles (any
         // well-spread set of more than a few dozen points); CGAL stays for the rest.
         std::vector<detail::ExportedFace> faces;
-        flat_ = options_.flatTriangulation && dt_.Export(&faces) && flatDt_.Init(all, faces, d);
+        dt_.SetLegacyArithmetic(options_.triangulation == FpoTriangulation::CgalLegacy);
+        flat_ = options_.triangulation == FpoTriangulation::Flat && dt_.Export(&faces) &&
+                flatDt_.Init(all, faces, d);
         FpoResult res;
         auto measure = [&](int it) {
             FpoIterationStats s;
@@ -85,7 +90,8 @@ class Optimizer {
         }
         while (it < options_.maxIterations) {
             if (options_.targetMindist > 0 && last.mindist >= options_.targetMindist) break;
-            for (int i = int(options_.fixedCount); i < n_; ++i) MovePoint(i, global);
+            if (global || !flat_ || !options_.parallelStrips || !StripIteration())
+                for (int i = int(options_.fixedCount); i < n_; ++i) MovePoint(i, global);
             ++it;
             FpoIterationStats s = measure(it);
             double gain = s.avgMindist - last.avgMindist;
@@ -136,20 +142,75 @@ class Optimizer {
     }
 
     // Over the points being optimised (restricted: the movable ones; their nearest neighbour
-    // may be any point).
+    // may be any point). The flat triangulation is read in parallel, the sum taken in order.
     void Measure(double* mindist, double* avg) {
         double mn = 1e300, sum = 0;
         int first = restricted_ ? int(options_.fixedCount) : 0;
         if (first >= n_) first = 0;
+        local_.resize(n_);
+        if (flat_) {
+            tbb::parallel_for(tbb::blocked_range<int>(first, n_, 1024), [&](const tbb::blocked_range<int>& r) {
+                std::vector<int> index;
+                for (int i = r.begin(); i < r.end(); ++i) flatDt_.Ring(i, &index, &local_[i]);
+            });
+        } else {
+            for (int i = first; i < n_; ++i) Ring(i, &ringIndex_, &local_[i]);
+        }
         for (int i = first; i < n_; ++i) {
-            double best;
-            Ring(i, &ringIndex_, &best);
-            best = std::sqrt(best);
+            double best = std::sqrt(local_[i]);
             mn = std::min(mn, best);
             sum += best;
         }
         *mindist = mn;
         *avg = sum / (n_ - first);
+    }
+
+    // One local iteration strip by strip (FpoOptions::parallelStrips): the torus is cut into G
+    // horizontal strips (G even), the points are assigned to them by position at the start,
+    // and the even strips are processed, then the odd ones; within a strip, in index order.
+    // Strips of one parity are processed in parallel. Why that is safe and deterministic: let
+    // rcap be the largest circumradius at the start. A move is refused (and the point left for
+    // later) if it would leave a face with a larger circumradius (the hole of a removed point
+    // may reach 2 rcap meanwhile: no empty circle grows more when one point goes), so every
+    // face a move reads or writes has its corners within 8 rcap of the moved point (star 2,
+    // target 4, cavity 6, the cavity's neighbours 8). With strips wider than 16 rcap, moves in
+    // two strips of one parity touch disjoint faces and vertices: the result is that of the
+    // strips one after the other, whatever the thread count. The refused points then move
+    // serially, unguarded, strip by strip in index order. Returns false (nothing done) where
+    // there would be fewer than 4 strips (below about 3500 points).
+    bool StripIteration() {
+        double rcap2 = flatDt_.MaxRadius2(), rcap = std::sqrt(rcap2);
+        int G = 2 * int(std::floor(1.0 / (32.0 * rcap)));
+        if (G >= 4 && !(1.0 / G > 16.0 * rcap)) G -= 2;
+        if (G < 4) return false;
+        strips_.resize(G);
+        for (auto& st : strips_) st.clear();
+        for (int i = int(options_.fixedCount); i < n_; ++i)
+            strips_[std::min(G - 1, int(flatDt_.Position(i).y * G))].push_back(i);
+        scratch_.resize(G / 2);
+        deferred_.resize(G);
+        for (int colour = 0; colour < 2; ++colour) {
+            bool parallel = flat_ && flatDt_.MaxRadius2() <= rcap2;
+            if (parallel) {
+                uint64_t base = flatDt_.ReserveStamps(4 * uint64_t(total_) + 4);
+                tbb::parallel_for(0, G / 2, [&](int h) {
+                    int g = 2 * h + colour;
+                    TorusDelaunay::Scratch& sc = scratch_[h];
+                    sc.guarded = true;
+                    sc.maxRadius2 = rcap2;
+                    deferred_[g].clear();
+                    for (int i : strips_[g]) {
+                        sc.stamp = base + 4 * uint64_t(i);
+                        bool moved;
+                        if (!flatDt_.LocalMove(i, &moved, sc)) deferred_[g].push_back(i);
+                    }
+                });
+                for (auto& sc : scratch_) flatDt_.Reclaim(sc);
+            }
+            for (int g = colour; g < G; g += 2)
+                for (int i : parallel ? deferred_[g] : strips_[g]) MovePoint(i, false);
+        }
+        return true;
     }
 
     void Push(int v) {
@@ -282,6 +343,10 @@ class Optimizer {
     PeriodicDelaunay dt_;
     TorusDelaunay flatDt_;
     bool flat_ = false;
+    std::vector<double> local_;  // squared local mindists (Measure)
+    std::vector<std::vector<int>> strips_;
+    std::vector<TorusDelaunay::Scratch> scratch_;
+    std::vector<std::vector<int>> deferred_;
     std::priority_queue<HeapEntry> heap_;
     std::vector<uint32_t> stamp_;
     std::vector<int> ringIndex_, ring_, one_ = std::vector<int>(1);

@@ -57,6 +57,7 @@ struct PeriodicDelaunay::Impl {
     std::vector<Vertex_handle> vertex;  // by index; null when removed
     std::vector<Point2d> position;
     mutable unsigned stamp = 0;
+    bool legacy = false;
 
     Vertex_handle Original(Vertex_handle v) const { return tr.get_original_vertex(v); }
 
@@ -124,6 +125,7 @@ bool PeriodicDelaunay::Build(const std::vector<Point2d>& points, std::string* er
 int PeriodicDelaunay::Size() const { return int(impl_->vertex.size()); }
 bool PeriodicDelaunay::Present(int i) const { return impl_->vertex[i] != Vertex_handle(); }
 Point2d PeriodicDelaunay::Position(int i) const { return impl_->position[i]; }
+void PeriodicDelaunay::SetLegacyArithmetic(bool legacy) { impl_->legacy = legacy; }
 bool PeriodicDelaunay::IsOneSheet() const { return impl_->tr.is_1_cover(); }
 
 void PeriodicDelaunay::IncidentTriangles(int i, std::vector<StarTriangle>* triangles) const {
@@ -167,9 +169,16 @@ void PeriodicDelaunay::Ring(int i, std::vector<int>* index, double* nearest2) co
     do {
         Face_handle f = fc;
         int k = f->index(v), c = (k + 1) % 3;
-        auto pk = m.tr.periodic_point(f, k), pc = m.tr.periodic_point(f, c);
-        double d2 = UnwrappedDistance2({pk.first.x(), pk.first.y()}, pk.second.x(), pk.second.y(),
-                                       {pc.first.x(), pc.first.y()}, pc.second.x(), pc.second.y());
+        double d2;
+        if (m.legacy) {
+            CgalPoint pk = m.tr.point(f, k), pc = m.tr.point(f, c);
+            double dx = pc.x() - pk.x(), dy = pc.y() - pk.y();
+            d2 = dx * dx + dy * dy;
+        } else {
+            auto pk = m.tr.periodic_point(f, k), pc = m.tr.periodic_point(f, c);
+            d2 = UnwrappedDistance2({pk.first.x(), pk.first.y()}, pk.second.x(), pk.second.y(),
+                                    {pc.first.x(), pc.first.y()}, pc.second.x(), pc.second.y());
+        }
         best = std::min(best, d2);
         index->push_back(m.Original(f->vertex(c))->info());
     } while (++fc != done);
@@ -211,10 +220,23 @@ double PeriodicDelaunay::BestCircle(const std::vector<int>& vertices,
                 Point2d w;
                 double r2;
                 info.state = -1;
-                if (CanonicalCircle(vi, p, ox, oy, &w, &r2) && !(disallowed && disallowed->Contains(w)))
+                bool ok;
+                if (m.legacy) {  // the corners as CGAL's face holds them
+                    CgalPoint a = m.tr.point(f, 0), b = m.tr.point(f, 1), c = m.tr.point(f, 2);
+                    Point2d cc;
+                    ok = Circumcircle({a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}, &cc, &r2);
+                    w = {cc.x - std::floor(cc.x), cc.y - std::floor(cc.y)};
+                    if (w.x >= 1) w.x = 0;
+                    if (w.y >= 1) w.y = 0;
+                } else {
+                    ok = CanonicalCircle(vi, p, ox, oy, &w, &r2);
+                }
+                if (ok && !(disallowed && disallowed->Contains(w)))
                     info.state = 1, info.r2 = r2, info.centre = w;
             }
-            if (info.state < 0 || !(best < 0 || BetterCircle(info.r2, info.centre, best, *centre))) continue;
+            if (info.state < 0) continue;
+            if (m.legacy ? info.r2 <= best : !(best < 0 || BetterCircle(info.r2, info.centre, best, *centre)))
+                continue;
             best = info.r2, *centre = info.centre, *hint = i;
         } while (++fc != done);
     }

@@ -45,7 +45,10 @@ class PeriodicDelaunay {
     int Size() const;                  // number of point indices (present or removed)
     bool Present(int i) const;         // not currently removed
     Point2d Position(int i) const;     // canonical position in [0,1)^2
-    bool IsOneSheet() const;           // CGAL's 1-sheeted covering (true for most n >= ~50)
+    bool IsOneSheet() const;
+    // Ring and BestCircle with the arithmetic of before issue 16 (circles from the corners in
+    // CGAL's face order, ties to the first found): FpoTriangulation::CgalLegacy.
+    void SetLegacyArithmetic(bool legacy);           // CGAL's 1-sheeted covering (true for most n >= ~50)
 
     // Neighbours of vertex i in counter-clockwise order, unwrapped to lie near Position(i).
     void Neighbours(int i, std::vector<int>* index, std::vector<Point2d>* position) const;

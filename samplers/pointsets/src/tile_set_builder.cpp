@@ -104,6 +104,9 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
         o.maxIterations = opt.options->fpoIterations;
         o.fixedCount = fixed;
         o.disallowed = region;
+        // The shipped tile sets were built with the arithmetic of before issue 16; the flat
+        // triangulation would be faster but gives other (equally good) bits.
+        o.triangulation = FpoTriangulation::CgalLegacy;
         ok = FarthestPointOptimize(points, o, nullptr, error);
     } else {
         CcvtOptions o;

@@ -60,7 +60,8 @@ bool TorusDelaunay::Init(const std::vector<Point2d>& positions,
     disallowed_ = disallowed;
     vface_.assign(pos_.size(), -1);
     faces_.clear();
-    free_.clear();
+    main_ = Scratch();
+    main_.stamp = 1;
     faces_.reserve(faces.size() + 64);
     for (const ExportedFace& e : faces) {
         Face f;
@@ -73,10 +74,7 @@ bool TorusDelaunay::Init(const std::vector<Point2d>& positions,
         f.stamp = 0;
         Corner c[3];
         for (int k = 0; k < 3; ++k) c[k] = MakeCorner(f.v[k], f.ox[k], f.oy[k]);
-        double r2;
-        SetCircle(c[0], c[1], c[2], &r2, &f.centre);
-        if (r2 == -2) return false;
-        f.r2 = r2;
+        if (!SetCircle(c[0], c[1], c[2], main_, &f.r2, &f.rad2, &f.centre)) return false;
         int id = int(faces_.size());
         faces_.push_back(f);
         for (int k = 0; k < 3; ++k) vface_[f.v[k]] = id;
@@ -90,32 +88,43 @@ TorusDelaunay::Corner TorusDelaunay::MakeCorner(int v, int ox, int oy) const {
     return {v, ox, oy, pos_[v].x + double(ox), pos_[v].y + double(oy)};
 }
 
-// r2 = -2: the circle is too large (or degenerate) for the flat triangulation; -1: centre
-// disallowed.
-void TorusDelaunay::SetCircle(const Corner& a, const Corner& b, const Corner& c, double* r2,
-                              Point2d* centre) const {
+bool TorusDelaunay::SetCircle(const Corner& a, const Corner& b, const Corner& c,
+                              const Scratch& s, double* r2, double* rad2, Point2d* centre,
+                              bool hole) const {
     int v[3] = {a.v, b.v, c.v}, ox[3] = {a.ox, b.ox, c.ox}, oy[3] = {a.oy, b.oy, c.oy};
     Point2d p[3] = {pos_[a.v], pos_[b.v], pos_[c.v]};
-    if (!CanonicalCircle(v, p, ox, oy, centre, r2) || !(*r2 < kMaxRadius2)) {
-        *r2 = -2;
-        return;
-    }
-    if (disallowed_ && disallowed_->Contains(*centre)) *r2 = -1;
+    if (!CanonicalCircle(v, p, ox, oy, centre, rad2) || !(*rad2 < kMaxRadius2)) return false;
+    if (s.guarded && !(*rad2 <= (hole ? 4 : 1) * s.maxRadius2)) return false;
+    *r2 = disallowed_ && disallowed_->Contains(*centre) ? -1 : *rad2;
+    return true;
 }
 
 int TorusDelaunay::CornerOf(const Face& f, int v) const {
     return f.v[0] == v ? 0 : f.v[1] == v ? 1 : 2;
 }
 
-int TorusDelaunay::NewFace() {
-    if (!free_.empty()) {
-        int f = free_.back();
-        free_.pop_back();
+int TorusDelaunay::NewFace(Scratch& s) {
+    if (!s.free.empty()) {
+        int f = s.free.back();
+        s.free.pop_back();
         return f;
     }
+    if (s.guarded) return -1;  // the face array is shared: no growth in parallel
     faces_.emplace_back();
     faces_.back().stamp = 0;
     return int(faces_.size()) - 1;
+}
+
+void TorusDelaunay::Reclaim(Scratch& s) {
+    main_.free.insert(main_.free.end(), s.free.begin(), s.free.end());
+    s.free.clear();
+}
+
+double TorusDelaunay::MaxRadius2() const {
+    double m = 0;
+    for (const Face& f : faces_)
+        if (f.v[0] >= 0) m = std::max(m, f.rad2);
+    return m;
 }
 
 void TorusDelaunay::Ring(int i, std::vector<int>* index, double* nearest2) const {
@@ -135,11 +144,7 @@ void TorusDelaunay::Ring(int i, std::vector<int>* index, double* nearest2) const
 
 double TorusDelaunay::BestCircle(const std::vector<int>& vertices, Point2d* centre,
                                  int* hint) const {
-    unsigned stamp = ++stamp_;
-    if (stamp == 0) {
-        for (const Face& f : faces_) f.stamp = 0;
-        stamp = ++stamp_;
-    }
+    uint64_t stamp = main_.stamp++;
     double best = -1;
     for (int i : vertices) {
         if (vface_[i] < 0) continue;
@@ -159,92 +164,92 @@ double TorusDelaunay::BestCircle(const std::vector<int>& vertices, Point2d* cent
     return best;
 }
 
-bool TorusDelaunay::GatherStar(int i) {
-    ring_.clear(), starFaces_.clear(), outer_.clear(), outerEdge_.clear();
+bool TorusDelaunay::GatherStar(int i, Scratch& s) {
+    s.ring.clear(), s.starFaces.clear(), s.outer.clear(), s.outerEdge.clear();
     int f0 = vface_[i], f = f0;
     do {
         const Face& F = faces_[f];
         int k = CornerOf(F, i), a = (k + 1) % 3;
-        ring_.push_back(MakeCorner(F.v[a], F.ox[a] - F.ox[k], F.oy[a] - F.oy[k]));
-        starFaces_.push_back(f);
+        s.ring.push_back(MakeCorner(F.v[a], F.ox[a] - F.ox[k], F.oy[a] - F.oy[k]));
+        s.starFaces.push_back(f);
         int g = F.nb[k];
         const Face& G = faces_[g];
         int m = G.nb[0] == f ? 0 : G.nb[1] == f ? 1 : G.nb[2] == f ? 2 : -1;
-        if (m < 0 || int(ring_.size()) > kMaxHole) return false;
-        outer_.push_back(g), outerEdge_.push_back(m);
+        if (m < 0 || int(s.ring.size()) > kMaxHole) return false;
+        s.outer.push_back(g), s.outerEdge.push_back(m);
         f = F.nb[a];
     } while (f != f0);
-    return ring_.size() >= 3;
+    return s.ring.size() >= 3;
 }
 
-bool TorusDelaunay::TriangulateChain(const int* chain, int m, int depth) {
+bool TorusDelaunay::TriangulateChain(const int* chain, int m, int depth, Scratch& s) {
     if (depth > kMaxHole) return false;
     if (m == 3) {
-        Tri t{{chain[0], chain[1], chain[2]}, 0, {0, 0}};
-        tris_.push_back(t);
+        s.tris.push_back({{chain[0], chain[1], chain[2]}, 0, 0, {0, 0}});
         return true;
     }
-    const Corner &a = ring_[chain[0]], &b = ring_[chain[1]];
+    const Corner &a = s.ring[chain[0]], &b = s.ring[chain[1]];
     int best = -1;
     for (int j = 2; j < m; ++j) {
-        const Corner& d = ring_[chain[j]];
+        const Corner& d = s.ring[chain[j]];
         if (Orient(a, b, d) <= 0) continue;
-        if (best < 0 || InCircle(a, b, ring_[chain[best]], d) > 0) best = j;
+        if (best < 0 || InCircle(a, b, s.ring[chain[best]], d) > 0) best = j;
     }
     if (best < 0) return false;
-    Tri t{{chain[0], chain[1], chain[best]}, 0, {0, 0}};
-    tris_.push_back(t);
-    if (best >= 3 && !TriangulateChain(chain + 1, best, depth + 1)) return false;
+    s.tris.push_back({{chain[0], chain[1], chain[best]}, 0, 0, {0, 0}});
+    if (best >= 3 && !TriangulateChain(chain + 1, best, depth + 1, s)) return false;
     if (best <= m - 2) {
         int sub[kMaxHole + 1];
-        int s = 0;
-        for (int j = best; j < m; ++j) sub[s++] = chain[j];
-        sub[s++] = chain[0];
-        if (!TriangulateChain(sub, s, depth + 1)) return false;
+        int n = 0;
+        for (int j = best; j < m; ++j) sub[n++] = chain[j];
+        sub[n++] = chain[0];
+        if (!TriangulateChain(sub, n, depth + 1, s)) return false;
     }
     return true;
 }
 
-bool TorusDelaunay::TriangulateHole() {
-    tris_.clear();
-    int k = int(ring_.size());
+bool TorusDelaunay::TriangulateHole(Scratch& s) {
+    s.tris.clear();
+    int k = int(s.ring.size());
     int chain[kMaxHole + 1];
     for (int j = 0; j < k; ++j) chain[j] = j;
-    if (!TriangulateChain(chain, k, 0) || int(tris_.size()) != k - 2) return false;
-    for (Tri& t : tris_) {
-        SetCircle(ring_[t.c[0]], ring_[t.c[1]], ring_[t.c[2]], &t.r2, &t.centre);
-        if (t.r2 == -2) return false;
-    }
+    if (!TriangulateChain(chain, k, 0, s) || int(s.tris.size()) != k - 2) return false;
+    for (Tri& t : s.tris)
+        if (!SetCircle(s.ring[t.c[0]], s.ring[t.c[1]], s.ring[t.c[2]], s, &t.r2, &t.rad2, &t.centre, true))
+            return false;
     return true;
 }
 
-void TorusDelaunay::CommitHole(int i) {
-    int k = int(ring_.size());
-    // k star faces become the k - 2 triangles of the hole.
-    int nt = int(tris_.size());
+void TorusDelaunay::CommitHole(int i, Scratch& s) {
+    int k = int(s.ring.size());
+    // k star faces become the k - 2 triangles of the hole (the first ones keep their places).
+    int nt = int(s.tris.size());
     int ids[kMaxHole];
-    for (int t = 0; t < nt; ++t) ids[t] = starFaces_[t];
-    for (int t = nt; t < k; ++t) free_.push_back(starFaces_[t]);
+    for (int t = 0; t < nt; ++t) ids[t] = s.starFaces[t];
+    for (int t = nt; t < k; ++t) {
+        faces_[s.starFaces[t]].v[0] = -1;
+        s.free.push_back(s.starFaces[t]);
+    }
     for (int t = 0; t < nt; ++t) {
         Face& F = faces_[ids[t]];
-        const Tri& T = tris_[t];
-        const Corner& c0 = ring_[T.c[0]];
+        const Tri& T = s.tris[t];
+        const Corner& c0 = s.ring[T.c[0]];
         for (int m = 0; m < 3; ++m) {
-            const Corner& c = ring_[T.c[m]];
+            const Corner& c = s.ring[T.c[m]];
             F.v[m] = c.v, F.ox[m] = c.ox - c0.ox, F.oy[m] = c.oy - c0.oy;
         }
-        F.r2 = T.r2, F.centre = T.centre;
+        F.r2 = T.r2, F.rad2 = T.rad2, F.centre = T.centre;
         F.stamp = 0;
         for (int m = 0; m < 3; ++m) {
             int p = T.c[(m + 1) % 3], q = T.c[(m + 2) % 3];
             if (q == (p + 1) % k) {  // a side of the polygon: the outer face
-                F.nb[m] = outer_[p];
-                faces_[outer_[p]].nb[outerEdge_[p]] = ids[t];
+                F.nb[m] = s.outer[p];
+                faces_[s.outer[p]].nb[s.outerEdge[p]] = ids[t];
             } else {
                 F.nb[m] = -1;
                 for (int u = 0; u < nt && F.nb[m] < 0; ++u) {
                     if (u == t) continue;
-                    const Tri& U = tris_[u];
+                    const Tri& U = s.tris[u];
                     for (int e = 0; e < 3; ++e)
                         if (U.c[e] == q && U.c[(e + 1) % 3] == p) F.nb[m] = ids[u];
                 }
@@ -255,36 +260,32 @@ void TorusDelaunay::CommitHole(int i) {
     vface_[i] = -1;
 }
 
-bool TorusDelaunay::Remove(int i) {
-    if (vface_[i] < 0 || !GatherStar(i) || !TriangulateHole()) return false;
-    CommitHole(i);
+bool TorusDelaunay::Remove(int i, Scratch& s) {
+    if (vface_[i] < 0 || !GatherStar(i, s) || !TriangulateHole(s)) return false;
+    CommitHole(i, s);
     return true;
 }
 
-bool TorusDelaunay::LocalMove(int i, bool* moved) {
+bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
     *moved = false;
-    if (vface_[i] < 0 || !GatherStar(i) || !TriangulateHole()) return false;
+    if (vface_[i] < 0 || !GatherStar(i, s) || !TriangulateHole(s)) return false;
     // i's nearest neighbour.
     double dx2 = 1e300;
-    const Face& S = faces_[starFaces_[0]];
-    int k0 = CornerOf(S, i);
-    for (const Corner& c : ring_)
+    for (const Corner& c : s.ring)
         dx2 = std::min(dx2, UnwrappedDistance2(pos_[i], 0, 0, pos_[c.v], c.ox, c.oy));
-    (void)k0;
     // The hole's triangles, then the unchanged faces around the ring vertices (not i's star).
     double best = -1;
     Point2d centre{0, 0};
     int hint = -1;
-    for (const Tri& t : tris_)
-        if (t.r2 >= 0 && (best < 0 || BetterCircle(t.r2, t.centre, best, centre)))
-            best = t.r2, centre = t.centre, hint = ring_[t.c[0]].v;
-    unsigned stamp = ++stamp_;
-    if (stamp == 0) {
-        for (const Face& f : faces_) f.stamp = 0;
-        stamp = ++stamp_;
+    int bestFace = -1;  // the hole's triangle t: -2 - t
+    for (size_t t = 0; t < s.tris.size(); ++t) {
+        const Tri& T = s.tris[t];
+        if (T.r2 >= 0 && (best < 0 || BetterCircle(T.r2, T.centre, best, centre)))
+            best = T.r2, centre = T.centre, hint = s.ring[T.c[0]].v, bestFace = -2 - int(t);
     }
-    for (int f : starFaces_) faces_[f].stamp = stamp;
-    for (const Corner& c : ring_) {
+    uint64_t stamp = s.stamp++;
+    for (int f : s.starFaces) faces_[f].stamp = stamp;
+    for (const Corner& c : s.ring) {
         int f0 = vface_[c.v], f = f0;
         do {
             const Face& F = faces_[f];
@@ -292,30 +293,39 @@ bool TorusDelaunay::LocalMove(int i, bool* moved) {
             if (F.stamp != stamp) {
                 F.stamp = stamp;
                 if (F.r2 >= 0 && (best < 0 || BetterCircle(F.r2, F.centre, best, centre)))
-                    best = F.r2, centre = F.centre, hint = c.v;
+                    best = F.r2, centre = F.centre, hint = c.v, bestFace = f;
             }
             f = F.nb[(k + 1) % 3];
         } while (f != f0);
     }
     if (!(best > dx2) || centre == pos_[i]) return true;  // stays: nothing to change
-    CommitHole(i);
+    // The hole's triangles take the first star faces' places (CommitHole).
+    if (bestFace <= -2) bestFace = s.starFaces[-2 - bestFace];
+    CommitHole(i, s);
     bool coincides = false;
-    if (Insert(i, centre, hint, &coincides)) {
+    s.holeFaces = int(s.tris.size());
+    bool inserted = Insert(i, centre, hint, &coincides, bestFace, s);
+    s.holeFaces = 0;
+    if (inserted) {
         *moved = true;
         return true;
     }
-    // Put i back where it was (always possible: its old star is the hole's complement).
+    // Put i back where it was: its old star fills the hole again (the same faces, so within
+    // any guard they were within). A target on an existing vertex means no move, as in
+    // CGAL's triangulation; anything else is for the caller to redo.
+    bool stays = coincides;
     Point2d x = pos_[i];
-    if (Insert(i, x, ring_.empty() ? -1 : ring_[0].v, &coincides)) return coincides ? false : true;
-    return false;
+    int back = s.ring[0].v;
+    if (!Insert(i, x, back, &coincides, -1, s)) return false;
+    return stays;
 }
 
-bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides) {
+bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides, int start, Scratch& s) {
     *coincides = false;
     // Start: a face of the hint vertex (or any live face).
     int f = -1;
     if (hint >= 0 && vface_[hint] >= 0) f = vface_[hint];
-    if (f < 0)
+    if (f < 0 && !s.guarded)
         for (int v : vface_)
             if (v >= 0) {
                 f = v;
@@ -338,9 +348,23 @@ bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides) {
         *nx = gx + G.ox[(e + 1) % 3] - H.ox[j];
         *ny = gy + G.oy[(e + 1) % 3] - H.oy[j];
     };
+    // A face whose circle contains p (FPO's target is a face's circumcentre) starts the
+    // cavity directly: no point location.
+    if (start >= 0) {
+        if (faces_[start].v[0] < 0) return false;
+        const Face& S = faces_[start];
+        int sx = int(std::lround(p.x - (pos_[S.v[0]].x + S.ox[0])));
+        int sy = int(std::lround(p.y - (pos_[S.v[0]].y + S.oy[0])));
+        Corner c[3] = {corner(S, 0, sx, sy), corner(S, 1, sx, sy), corner(S, 2, sx, sy)};
+        if (InCircle(c[0], c[1], c[2], q) > 0) f = start, F = &S, tx = sx, ty = sy;
+        else if (s.guarded) return false;  // no walks far afield in parallel
+        else start = -1;
+    }
     int steps = 0;
-    for (;;) {
-        if (++steps > 4 * int(faces_.size()) + 16) return false;
+    // Guarded: only a short walk (putting a point back into its hole).
+    int maxSteps = s.guarded ? 2 * kMaxHole : 4 * int(faces_.size()) + 16;
+    for (; start < 0;) {
+        if (++steps > maxSteps) return false;
         Corner c[3] = {corner(*F, 0, tx, ty), corner(*F, 1, tx, ty), corner(*F, 2, tx, ty)};
         int cross = -1;
         for (int e = 0; e < 3 && cross < 0; ++e)
@@ -360,92 +384,82 @@ bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides) {
         tx = nx, ty = ny;
     }
     // Bowyer-Watson cavity: the faces whose circumcircle contains p, grown from f.
-    unsigned stamp = ++stamp_;
-    if (stamp == 0) {
-        for (const Face& g : faces_) g.stamp = 0;
-        stamp = ++stamp_;
-    }
-    cavity_.assign(1, f), cavityTx_.assign(1, tx), cavityTy_.assign(1, ty);
+    uint64_t stamp = s.stamp++;
+    s.cavity.assign(1, f), s.cavityTx.assign(1, tx), s.cavityTy.assign(1, ty);
     faces_[f].stamp = stamp;
-    boundary_.clear();
-    for (size_t h = 0; h < cavity_.size(); ++h) {
-        const Face& G = faces_[cavity_[h]];
-        int gx = cavityTx_[h], gy = cavityTy_[h];
+    s.boundary.clear();
+    for (size_t h = 0; h < s.cavity.size(); ++h) {
+        const Face& G = faces_[s.cavity[h]];
+        int gx = s.cavityTx[h], gy = s.cavityTy[h];
         for (int e = 0; e < 3; ++e) {
             int g = G.nb[e];
             int nx, ny;
             neighbourShift(G, gx, gy, e, &nx, &ny);
             const Face& H = faces_[g];
-            if (H.stamp == stamp) {
-                // Already in the cavity (the same frame, or the triangulation is too small).
-                bool inCavity = false;
-                for (size_t u = 0; u < cavity_.size(); ++u)
-                    if (cavity_[u] == g) {
-                        inCavity = true;
-                        if (cavityTx_[u] != nx || cavityTy_[u] != ny) return false;
-                    }
-                if (inCavity) continue;
+            if (H.stamp == stamp) {  // in the cavity already (in the same frame)
+                for (size_t u = 0; u < s.cavity.size(); ++u)
+                    if (s.cavity[u] == g && (s.cavityTx[u] != nx || s.cavityTy[u] != ny)) return false;
+                continue;
             }
             Corner hc[3] = {corner(H, 0, nx, ny), corner(H, 1, nx, ny), corner(H, 2, nx, ny)};
             if (InCircle(hc[0], hc[1], hc[2], q) > 0) {
-                if (H.stamp == stamp) return false;
-                if (cavity_.size() >= size_t(kMaxHole)) return false;
+                if (s.cavity.size() >= size_t(kMaxHole)) return false;
                 H.stamp = stamp;
-                cavity_.push_back(g), cavityTx_.push_back(nx), cavityTy_.push_back(ny);
+                s.cavity.push_back(g), s.cavityTx.push_back(nx), s.cavityTy.push_back(ny);
             } else {
-                int m = H.nb[0] == cavity_[h] ? 0 : H.nb[1] == cavity_[h] ? 1 : H.nb[2] == cavity_[h] ? 2 : -1;
+                int m = H.nb[0] == s.cavity[h] ? 0 : H.nb[1] == s.cavity[h] ? 1 : H.nb[2] == s.cavity[h] ? 2 : -1;
                 if (m < 0) return false;
-                boundary_.push_back({corner(G, (e + 1) % 3, gx, gy), corner(G, (e + 2) % 3, gx, gy), g, m});
+                s.boundary.push_back({corner(G, (e + 1) % 3, gx, gy), corner(G, (e + 2) % 3, gx, gy), g, m});
             }
         }
     }
     // Faces rejected from one cavity face may have been added from another later: drop
     // boundary edges whose outer face ended up in the cavity.
     size_t nb = 0;
-    for (size_t e = 0; e < boundary_.size(); ++e) {
-        bool inside = false;
-        for (int c : cavity_) inside = inside || c == boundary_[e].outer;
-        if (!inside) boundary_[nb++] = boundary_[e];
+    for (size_t e = 0; e < s.boundary.size(); ++e)
+        if (faces_[s.boundary[e].outer].stamp != stamp) s.boundary[nb++] = s.boundary[e];
+    s.boundary.resize(nb);
+    int nn = int(s.boundary.size());
+    if (nn != int(s.cavity.size()) + 2 || nn > kMaxHole) return false;
+    if (s.guarded) {
+        if (int(s.free.size()) < 2) return false;
+        // The hole's triangles that stay must be within the guard too.
+        for (int t = 0; t < s.holeFaces; ++t) {
+            const Face& H = faces_[s.starFaces[t]];
+            if (H.stamp != stamp && !(H.rad2 <= s.maxRadius2)) return false;
+        }
     }
-    boundary_.resize(nb);
-    int nn = int(boundary_.size());
-    if (nn != int(cavity_.size()) + 2) return false;
     // New faces (i, a, b) per boundary edge; check before changing anything.
     Corner ci{i, 0, 0, p.x, p.y};
     Point2d saved = pos_[i];
     pos_[i] = p;
-    tris_.clear();
-    for (const Edge& e : boundary_) {
-        if (Orient(e.a, e.b, q) <= 0) {
+    s.tris.clear();
+    for (const Edge& e : s.boundary) {
+        Tri t{{0, 0, 0}, 0, 0, {0, 0}};
+        if (Orient(e.a, e.b, q) <= 0 || !SetCircle(ci, e.a, e.b, s, &t.r2, &t.rad2, &t.centre)) {
             pos_[i] = saved;
             return false;
         }
-        Tri t{{0, 0, 0}, 0, {0, 0}};
-        SetCircle(ci, e.a, e.b, &t.r2, &t.centre);
-        if (t.r2 == -2) {
-            pos_[i] = saved;
-            return false;
-        }
-        tris_.push_back(t);
+        s.tris.push_back(t);
     }
     // Commit.
-    int ids[kMaxHole + 2];
-    for (int t = 0; t < nn; ++t) ids[t] = t < int(cavity_.size()) ? cavity_[t] : NewFace();
+    int ids[kMaxHole];
+    for (int t = 0; t < nn; ++t) ids[t] = t < int(s.cavity.size()) ? s.cavity[t] : NewFace(s);
     for (int t = 0; t < nn; ++t) {
-        const Edge& e = boundary_[t];
+        const Edge& e = s.boundary[t];
         Face& N = faces_[ids[t]];
         N.v[0] = i, N.v[1] = e.a.v, N.v[2] = e.b.v;
         N.ox[0] = 0, N.oy[0] = 0;
         N.ox[1] = e.a.ox, N.oy[1] = e.a.oy;
         N.ox[2] = e.b.ox, N.oy[2] = e.b.oy;
-        N.r2 = tris_[t].r2, N.centre = tris_[t].centre;
+        N.r2 = s.tris[t].r2, N.rad2 = s.tris[t].rad2, N.centre = s.tris[t].centre;
         N.stamp = 0;
         N.nb[0] = e.outer;
         faces_[e.outer].nb[e.outerEdge] = ids[t];
         N.nb[1] = N.nb[2] = -1;
         for (int u = 0; u < nn; ++u) {
-            if (boundary_[u].a.v == e.b.v) N.nb[1] = ids[u];  // edge (b, i)
-            if (boundary_[u].b.v == e.a.v) N.nb[2] = ids[u];  // edge (i, a)
+            if (s.boundary[u].a.v == e.b.v) N.nb[1] = ids[u];  // edge (b, i)
+            if (s.boundary[u].b.v == e.a.v) N.nb[2] = ids[u];  // edge (i, a)
         }
         vface_[e.a.v] = ids[t];
         vface_[e.b.v] = ids[t];

@@ -35,6 +35,20 @@ namespace tessera::pointsets {
 
 enum class FpoVariant { Global, Local, Hybrid };
 
+// Which triangulation runs the optimisation.
+enum class FpoTriangulation {
+    // tessera's flat toroidal triangulation once CGAL's is 1-sheeted (any well-spread set of
+    // more than a few dozen points; CGAL's before and wherever the flat one cannot go on).
+    Flat,
+    // CGAL's throughout, with the same arithmetic: bit for bit the result of Flat with
+    // parallelStrips off (the reference Flat is tested against).
+    Cgal,
+    // CGAL's throughout with the arithmetic of before issue 16 (circles from the corners in
+    // CGAL's order): reproduces the sets built then bit for bit -- the tile-set builder uses
+    // it so that the shipped tile sets still rebuild byte for byte.
+    CgalLegacy,
+};
+
 struct FpoOptions {
     FpoVariant variant = FpoVariant::Hybrid;
     double targetMindist = 0.925;  // stop once deltaX (relative) reaches this; <= 0: off
@@ -50,10 +64,12 @@ struct FpoOptions {
     double restrictedMinGain = 1e-3;
     size_t fixedCount = 0;                        // the first points are not moved
     const DisallowedRegion* disallowed = nullptr;  // moved points never enter it
-    // The inner loop runs on a flat toroidal triangulation of tessera's own once CGAL's is
-    // 1-sheeted (faster, the same result bit for bit); false: CGAL's throughout (the
-    // reference the flat one is tested against).
-    bool flatTriangulation = true;
+    FpoTriangulation triangulation = FpoTriangulation::Flat;
+    // Local iterations on the flat triangulation move the points strip by strip (horizontal
+    // strips of the torus, even ones then odd ones, in parallel with oneTBB; the result is the
+    // same for any thread count) where the set is large enough for 4 strips (about 3500
+    // points); false: one point after the other in index order, as the CGAL paths do.
+    bool parallelStrips = true;
 };
 
 struct FpoIterationStats {
