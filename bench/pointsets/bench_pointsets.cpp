@@ -41,10 +41,39 @@ void RunFpo(benchmark::State& state, FpoVariant variant, double target, int maxI
 void BM_FpoToTarget(benchmark::State& s) {
     RunFpo(s, FpoVariant(s.range(1)), s.range(0) > 8192 ? 0.92 : 0.925, 5000);
 }
+// Wall time and the CPU time of the whole process (the default's local iterations run strip
+// by strip on all threads; `taskset -c 0` gives the one-thread figures).
 BENCHMARK(BM_FpoToTarget)
     ->ArgNames({"n", "variant"})  // variant 0 global, 1 local, 2 hybrid
     ->Args({4096, 2})->Args({4096, 0})->Args({4096, 1})->Args({65536, 2})->Args({262144, 2})
-    ->Unit(benchmark::kSecond)->Iterations(1);
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+
+// Quality of the default against the arithmetic and order of before issue 16
+// (FpoTriangulation::CgalLegacy, the same points as then) from the same random points:
+// deltaX, mean delta_x and psi (bond-orientational order) of the result, per seed.
+void BM_FpoQuality(benchmark::State& s) {
+    FpoResult result;
+    std::vector<Point2d> points;
+    for (auto _ : s) {
+        points = RandomPoints(size_t(s.range(0)), uint64_t(s.range(2)));
+        FpoOptions o;
+        o.maxIterations = 5000;
+        if (s.range(1) == 1) o.triangulation = FpoTriangulation::CgalLegacy;
+        std::string error;
+        if (!FarthestPointOptimize(points, o, &result, &error)) s.SkipWithError(error.c_str());
+    }
+    PointSetStats st;
+    std::string error;
+    ComputeStats(points, &st, &error);
+    s.counters["iterations"] = result.iterations;
+    s.counters["deltaX"] = st.mindist;
+    s.counters["avgMindist"] = st.avgMindist;
+    s.counters["psi"] = st.psi;
+}
+BENCHMARK(BM_FpoQuality)
+    ->ArgNames({"n", "legacy", "seed"})  // legacy 1: before issue 16
+    ->ArgsProduct({{4096}, {1, 0}, {1, 2, 3, 4, 5}})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // The hybrid's switch from global to local (gain threshold in 1/10000 of dmax per
 // iteration; the default is 20): 4096 random points to deltaX 0.925.
