@@ -68,13 +68,15 @@ bool TorusDelaunay::Init(const std::vector<Point2d>& positions,
         for (int k = 0; k < 3; ++k) {
             if (e.v[k] < 0 || e.v[k] >= int(pos_.size())) return false;
             f.v[k] = e.v[k], f.nb[k] = e.nb[k];
-            f.ox[k] = e.ox[k] - e.ox[0], f.oy[k] = e.oy[k] - e.oy[0];
+            f.ox[k] = int8_t(e.ox[k] - e.ox[0]), f.oy[k] = int8_t(e.oy[k] - e.oy[0]);
         }
         if (f.v[0] == f.v[1] || f.v[1] == f.v[2] || f.v[0] == f.v[2]) return false;
         f.stamp = 0;
         Corner c[3];
         for (int k = 0; k < 3; ++k) c[k] = MakeCorner(f.v[k], f.ox[k], f.oy[k]);
-        if (!SetCircle(c[0], c[1], c[2], main_, &f.r2, &f.rad2, &f.centre)) return false;
+        double allowedR2;
+        if (!SetCircle(c[0], c[1], c[2], main_, &allowedR2, &f.r2, &f.centre)) return false;
+        f.allowed = allowedR2 >= 0;
         int id = int(faces_.size());
         faces_.push_back(f);
         for (int k = 0; k < 3; ++k) vface_[f.v[k]] = id;
@@ -123,7 +125,7 @@ void TorusDelaunay::Reclaim(Scratch& s) {
 double TorusDelaunay::MaxRadius2() const {
     double m = 0;
     for (const Face& f : faces_)
-        if (f.v[0] >= 0) m = std::max(m, f.rad2);
+        if (f.v[0] >= 0) m = std::max(m, f.r2);
     return m;
 }
 
@@ -155,7 +157,7 @@ double TorusDelaunay::BestCircle(const std::vector<int>& vertices, Point2d* cent
             int next = F.nb[(k + 1) % 3];
             if (F.stamp != stamp) {
                 F.stamp = stamp;
-                if (F.r2 >= 0 && (best < 0 || BetterCircle(F.r2, F.centre, best, *centre)))
+                if (F.allowed && (best < 0 || BetterCircle(F.r2, F.centre, best, *centre)))
                     best = F.r2, *centre = F.centre, *hint = i;
             }
             f = next;
@@ -236,9 +238,9 @@ void TorusDelaunay::CommitHole(int i, Scratch& s) {
         const Corner& c0 = s.ring[T.c[0]];
         for (int m = 0; m < 3; ++m) {
             const Corner& c = s.ring[T.c[m]];
-            F.v[m] = c.v, F.ox[m] = c.ox - c0.ox, F.oy[m] = c.oy - c0.oy;
+            F.v[m] = c.v, F.ox[m] = int8_t(c.ox - c0.ox), F.oy[m] = int8_t(c.oy - c0.oy);
         }
-        F.r2 = T.r2, F.rad2 = T.rad2, F.centre = T.centre;
+        F.r2 = T.rad2, F.allowed = T.r2 >= 0, F.centre = T.centre;
         F.stamp = 0;
         for (int m = 0; m < 3; ++m) {
             int p = T.c[(m + 1) % 3], q = T.c[(m + 2) % 3];
@@ -292,7 +294,7 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
             int k = CornerOf(F, c.v);
             if (F.stamp != stamp) {
                 F.stamp = stamp;
-                if (F.r2 >= 0 && (best < 0 || BetterCircle(F.r2, F.centre, best, centre)))
+                if (F.allowed && (best < 0 || BetterCircle(F.r2, F.centre, best, centre)))
                     best = F.r2, centre = F.centre, hint = c.v, bestFace = f;
             }
             f = F.nb[(k + 1) % 3];
@@ -426,7 +428,7 @@ bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides, int star
         // The hole's triangles that stay must be within the guard too.
         for (int t = 0; t < s.holeFaces; ++t) {
             const Face& H = faces_[s.starFaces[t]];
-            if (H.stamp != stamp && !(H.rad2 <= s.maxRadius2)) return false;
+            if (H.stamp != stamp && !(H.r2 <= s.maxRadius2)) return false;
         }
     }
     // New faces (i, a, b) per boundary edge; check before changing anything.
@@ -450,9 +452,9 @@ bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides, int star
         Face& N = faces_[ids[t]];
         N.v[0] = i, N.v[1] = e.a.v, N.v[2] = e.b.v;
         N.ox[0] = 0, N.oy[0] = 0;
-        N.ox[1] = e.a.ox, N.oy[1] = e.a.oy;
-        N.ox[2] = e.b.ox, N.oy[2] = e.b.oy;
-        N.r2 = s.tris[t].r2, N.rad2 = s.tris[t].rad2, N.centre = s.tris[t].centre;
+        N.ox[1] = int8_t(e.a.ox), N.oy[1] = int8_t(e.a.oy);
+        N.ox[2] = int8_t(e.b.ox), N.oy[2] = int8_t(e.b.oy);
+        N.r2 = s.tris[t].rad2, N.allowed = s.tris[t].r2 >= 0, N.centre = s.tris[t].centre;
         N.stamp = 0;
         N.nb[0] = e.outer;
         faces_[e.outer].nb[e.outerEdge] = ids[t];

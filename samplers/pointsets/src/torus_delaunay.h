@@ -85,12 +85,13 @@ class TorusDelaunay {
     }
 
   private:
-    struct Face {
-        int v[3];          // v[0] = -1: free
+    // One cache line: the scans are bound by memory.
+    struct alignas(64) Face {
+        int v[3];  // v[0] = -1: free
         int nb[3];
-        int ox[3], oy[3];  // unwrap offsets (corner k at pos[v[k]] + (ox[k], oy[k]))
-        double r2;         // circumcircle (canonical), -1: centre disallowed
-        double rad2;       // its squared radius whatever the centre
+        int8_t ox[3], oy[3];  // unwrap offsets (corner k at pos[v[k]] + (ox[k], oy[k]))
+        bool allowed;         // the centre is not disallowed
+        double r2;            // circumcircle (canonical)
         Point2d centre;
         mutable uint64_t stamp;
     };
