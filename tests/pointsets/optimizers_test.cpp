@@ -375,6 +375,23 @@ TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
         EXPECT_EQ(ra.mindist, rb.mindist) << c.n;
         EXPECT_GT(ra.iterations, 3) << c.n;
     }
+    // An empty disc of radius 0.163: circles up to the edge of both the flat triangulation's
+    // scope (1/6) and CGAL's 1-sheeted covering.
+    for (FpoVariant v : {FpoVariant::Local, FpoVariant::Global}) {
+        std::vector<Point2d> a;
+        for (const Point2d& p : RandomPoints(3000, 13))
+            if (std::hypot(p.x - 0.5, p.y - 0.5) > 0.163) a.push_back(p);
+        auto b = a;
+        FpoOptions o;
+        o.variant = v;
+        o.maxIterations = 10;
+        o.parallelStrips = false;
+        std::string e;
+        ASSERT_TRUE(FarthestPointOptimize(a, o, nullptr, &e)) << e;
+        o.triangulation = FpoTriangulation::Cgal;
+        ASSERT_TRUE(FarthestPointOptimize(b, o, nullptr, &e)) << e;
+        EXPECT_EQ(a, b);
+    }
     auto reference = RandomPoints(256, 31);
     std::string e;
     ASSERT_TRUE(FarthestPointOptimize(reference, FpoOptions(), nullptr, &e)) << e;

@@ -12,8 +12,8 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using KPoint = Kernel::Point_2;
 
-// Circles of radius >= 0.2 are out of the flat triangulation's scope (see the header).
-constexpr double kMaxRadius2 = 0.2 * 0.2;
+// Circles of radius >= 1/6 are out of the flat triangulation's scope (see the header).
+constexpr double kMaxRadius2 = 1.0 / 36;
 constexpr int kMaxHole = 64;
 
 template <class C>

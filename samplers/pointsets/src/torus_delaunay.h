@@ -7,7 +7,7 @@
 // location by walking, Bowyer-Watson cavity). Predicates are CGAL's exact ones (EPICK) on
 // coordinates unwrapped around the operation's point.
 //
-// It serves only triangulations whose circumcircles all stay below radius 0.2 (edges < 0.4:
+// It serves only triangulations whose circumcircles all stay below radius 1/6 (edges < 1/3:
 // every unwrapped copy is unambiguous, no face has a repeated vertex); an operation that
 // would break that, or meets anything unexpected, returns false and changes nothing, and
 // FPO then goes back to CGAL (fpo.cpp). Circles and distances are computed with the same
