@@ -27,6 +27,9 @@ namespace {
 // Bumped whenever the way a set is built changes (start points, optimiser options), so a
 // cached file is never taken for a set built differently.
 constexpr int kFilmPointSetVersion = 1;
+// FPO's own: 2 since issue 16's flat triangulation and parallel strips (other, equally good
+// points from the same start).
+constexpr int kFilmFpoSetVersion = 2;
 
 // CCVT's discrete resolution: samples per site, fewer for large sets (memory ~ n * s).
 int CcvtSamplesPerSite(size_t n) {
@@ -50,7 +53,7 @@ std::string CachedFilmPointSet(const std::string& cacheDir, const std::string& m
                                uint64_t seed, std::string* error) {
     const std::string dir = FilmPointCacheDirectory(cacheDir);
     std::string key = "film-" + method + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
-                      "-v" + std::to_string(kFilmPointSetVersion);
+                      "-v" + std::to_string(method == "fpo" ? kFilmFpoSetVersion : kFilmPointSetVersion);
     if (method == "ccvt") key += "-m" + std::to_string(CcvtSamplesPerSite(n));
     const std::string path = dir + "/" + key + ".txt";
     static std::mutex mutex;  // one build at a time (samplers made in parallel share it)

@@ -5,7 +5,7 @@
 // with tessera::pointsets on first use and keeps it in a cache directory:
 //   --point-cache DIR, else $TESSERA_CACHE_DIR, else $XDG_CACHE_HOME/tessera, else
 //   ~/.cache/tessera; the file name keys method, point count, seed and the build's version
-//   (film-fpo-n262144-s1-v1.txt), written atomically (temporary + rename), with a progress
+//   (film-fpo-n262144-s1-v2.txt), written atomically (temporary + rename), with a progress
 //   line on stderr while it is built. The samplers ask for max(W, H)^2 spp points (for a
 //   square film exactly W H spp).
 
