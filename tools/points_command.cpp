@@ -69,6 +69,7 @@ struct MethodOptions {
     std::string variant = "hybrid";  // fpo
     int samplesPerSite = 1024;      // ccvt
     std::string restrictedStep = "improved";  // ccvt restricted: thesis or improved
+    std::string schedule = "auto";            // ccvt: auto, sorted or regions
     size_t fixed = 0;               // restricted: first points fixed
     std::string region;             // restricted: disallowed region
     bool nGiven = false;            // -n on the command line (with --from it must agree)
@@ -281,6 +282,10 @@ std::vector<Point2d> Generate(const MethodOptions& o, ProgressLine* progressLine
         if (o.restrictedStep == "thesis") co.restrictedStep = CcvtRestrictedStep::Thesis;
         else if (o.restrictedStep == "improved") co.restrictedStep = CcvtRestrictedStep::Improved;
         else throw CommandError("--restricted-step: expected thesis or improved, got '" + o.restrictedStep + "'");
+        if (o.schedule == "auto") co.schedule = CcvtSchedule::Auto;
+        else if (o.schedule == "sorted") co.schedule = CcvtSchedule::Sorted;
+        else if (o.schedule == "regions") co.schedule = CcvtSchedule::Regions;
+        else throw CommandError("--schedule: expected auto, sorted or regions, got '" + o.schedule + "'");
         CcvtResult r;
         if (!CapacityConstrainedOptimize(points, co, &r, &error, progress))
             throw CommandError("--method ccvt: " + error);
@@ -738,6 +743,9 @@ void AddMethodOptions(CLI::App* c, MethodOptions* m) {
     c->add_option("--samples-per-site", m->samplesPerSite, "ccvt: discrete resolution m/n");
     c->add_option("--restricted-step", m->restrictedStep,
                   "ccvt restricted: thesis (segment meets D) or improved (default; clearance from fixed points)");
+    c->add_option("--schedule", m->schedule,
+                  "ccvt: order of the pair exchanges, sorted (index order, serial), regions (parallel "
+                  "by regions of the torus) or auto (default: regions from about 1000 points)");
     c->add_option("--fixed", m->fixed, "fpo/ccvt restricted: the first M points stay fixed");
     c->add_option("--region", m->region,
                   "fpo/ccvt restricted: disallowed region, 'oct:cx,cy,edge;rect:x0,y0,x1,y1'");

@@ -82,26 +82,39 @@ BENCHMARK(BM_FpoIterations)
 void BM_Ccvt(benchmark::State& s) {
     size_t n = size_t(s.range(0));
     CcvtResult result;
-    uint64_t seed = 1;
+    uint64_t seed = uint64_t(s.range(4));
+    std::vector<Point2d> points;
     for (auto _ : s) {
         s.PauseTiming();
-        std::vector<Point2d> points = RandomPoints(n, seed);
+        points = RandomPoints(n, seed);
         s.ResumeTiming();
         CcvtOptions options;
         options.samplesPerSite = int(s.range(1));
         if (s.range(2) > 0) options.maxIterations = int(s.range(2));
-        options.seed = seed++;
+        options.schedule = CcvtSchedule(s.range(3));
+        options.seed = seed;
         std::string error;
         if (!CapacityConstrainedOptimize(points, options, &result, &error)) s.SkipWithError(error.c_str());
     }
     s.counters["iterations"] = result.iterations;
     s.counters["deltaX"] = result.mindist;
     s.counters["avgMindist"] = result.avgMindist;
+    PointSetStats stats;
+    std::string error;
+    if (ComputeStats(points, &stats, &error)) s.counters["energy"] = stats.energy;
 }
+// schedule: 0 auto (regions from n = 864), 1 sorted (the order before issue 16), 2 regions.
 BENCHMARK(BM_Ccvt)
-    ->ArgNames({"n", "samplesPerSite", "iterations"})  // iterations 0: the default cap
-    ->Args({4096, 1024, 0})
-    ->Args({1024, 256, 20})->Args({1024, 1024, 20})->Args({1024, 4096, 20})
+    ->ArgNames({"n", "samplesPerSite", "iterations", "schedule", "seed"})  // iterations 0: the default cap
+    ->Args({4096, 1024, 0, 0, 1})->Args({4096, 1024, 0, 1, 1})
+    ->Args({1024, 256, 20, 0, 1})->Args({1024, 1024, 20, 0, 1})->Args({1024, 4096, 20, 0, 1})
+    ->Args({4096, 256, 0, 0, 1})->Args({4096, 4096, 0, 0, 1})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+// Quality of the two schedules over seeds (the same start points for both).
+BENCHMARK(BM_Ccvt)
+    ->Name("BM_CcvtSeeds")
+    ->ArgNames({"n", "samplesPerSite", "iterations", "schedule", "seed"})
+    ->ArgsProduct({{4096}, {1024}, {0}, {1, 2}, {1, 2, 3, 4, 5}})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // The tile-set builder's case (thesis 4.5): the interior of a tile between the fixed points

@@ -263,31 +263,54 @@ TEST(Ccvt, RestrictedRefusesARegionThatLeavesTooLittleArea) {
 }
 
 TEST(Ccvt, SameResultWhateverTheThreadCount) {
-    // Rejitter, exchanges (matchings of disjoint pairs) and centroids run in parallel; the
-    // schedule does not depend on the threads.
+    // Re-jittering and centroids run in parallel, and with the Regions schedule the exchanges
+    // too (regions of one colour at a time); nothing depends on the threads. Restricted and
+    // unrestricted, both schedules, 1, 2 and 4 threads.
     DisallowedRegion d = TileLikeRegion();
-    auto start = RestrictedStart(d, 300, 40, 7);
-    std::vector<std::vector<Point2d>> out;
-    for (int run = 0; run < 6; ++run) {
-        int threads = 1 << (run % 3);
+    auto restrictedStart = RestrictedStart(d, 300, 40, 7);
+    auto plainStart = RandomPoints(1200, 8);
+    for (int restricted = 0; restricted < 2; ++restricted)
+        for (CcvtSchedule schedule : {CcvtSchedule::Sorted, CcvtSchedule::Regions}) {
+            std::vector<std::vector<Point2d>> out;
+            for (int threads : {1, 2, 4}) {
+                auto p = restricted ? restrictedStart : plainStart;
+                CcvtOptions o;
+                o.schedule = schedule;
+                o.samplesPerSite = restricted ? 128 : 64;
+                o.maxIterations = 8;
+                if (restricted) o.fixedCount = 40, o.disallowed = &d;
+                std::string e;
+                bool ok = false;
+                tbb::task_arena arena(threads);
+                arena.execute([&] { ok = CapacityConstrainedOptimize(p, o, nullptr, &e); });
+                ASSERT_TRUE(ok) << e;
+                EXPECT_NE(p, restricted ? restrictedStart : plainStart);  // the points moved
+                out.push_back(p);
+            }
+            EXPECT_EQ(out[0], out[1]) << "restricted " << restricted << " schedule " << int(schedule);
+            EXPECT_EQ(out[0], out[2]) << "restricted " << restricted << " schedule " << int(schedule);
+        }
+}
+
+TEST(Ccvt, RegionsScheduleMatchesTheSortedQuality) {
+    // Another exchange order, the same fixed points in distribution: mean and minimum
+    // distance and energy within a few percent of the sorted order's, from the same start.
+    auto start = RandomPoints(1500, 11);
+    PointSetStats stats[2];
+    for (int k = 0; k < 2; ++k) {
         auto p = start;
         CcvtOptions o;
-        o.parallelExchanges = run >= 3;
+        o.schedule = k ? CcvtSchedule::Regions : CcvtSchedule::Sorted;
         o.samplesPerSite = 128;
-        o.maxIterations = 8;
-        o.fixedCount = 40;
-        o.disallowed = &d;
+        o.maxIterations = 40;
         std::string e;
-        bool ok = false;
-        tbb::task_arena arena(threads);
-        arena.execute([&] { ok = CapacityConstrainedOptimize(p, o, nullptr, &e); });
-        ASSERT_TRUE(ok) << e;
-        out.push_back(p);
+        ASSERT_TRUE(CapacityConstrainedOptimize(p, o, nullptr, &e)) << e;
+        ASSERT_TRUE(ComputeStats(p, &stats[k], &e)) << e;
     }
-    EXPECT_EQ(out[0], out[1]);  // serial exchanges (parallel rejitter and centroids)
-    EXPECT_EQ(out[0], out[2]);
-    EXPECT_EQ(out[3], out[4]);  // parallel exchanges
-    EXPECT_EQ(out[3], out[5]);
+    EXPECT_GT(stats[0].avgMindist, 0.85);
+    EXPECT_NEAR(stats[1].avgMindist, stats[0].avgMindist, 0.01);
+    EXPECT_GT(stats[1].mindist, stats[0].mindist - 0.08);
+    EXPECT_LT(stats[1].energy, stats[0].energy * 1.1);
 }
 
 TEST(Ccvt, RestrictedIsDeterministic) {

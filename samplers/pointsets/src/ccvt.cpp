@@ -171,29 +171,118 @@ size_t CollectBeyond(const float* key, size_t c, float t, uint32_t* idx) {
     return n;
 }
 
-// Greedy edge colouring: each edge (in the given order) takes the smallest colour neither of
-// its sites has yet. Reorders `edges` by colour (stable) and returns where each colour starts.
-void ColourEdges(size_t n, std::vector<std::pair<int, int>>* edges, std::vector<size_t>* start) {
-    std::vector<uint64_t> used(n, 0);  // bit k: the site has an edge of colour k
-    std::vector<std::vector<std::pair<int, int>>> byColour;
-    for (const auto& e : *edges) {
-        uint64_t both = used[size_t(e.first)] | used[size_t(e.second)];
-        int k = both == ~0ull ? 64 : __builtin_ctzll(~both);
-        if (k >= int(byColour.size())) byColour.resize(size_t(k) + 1);
-        byColour[size_t(k)].push_back(e);
-        if (k < 64) used[size_t(e.first)] |= 1ull << k, used[size_t(e.second)] |= 1ull << k;
-    }
-    edges->clear();
-    start->assign(1, 0);
-    for (auto& group : byColour) {
-        if (group.size() > 0 && &group - byColour.data() == 64) {
-            // Beyond 64 colours (never for Delaunay edges: degrees are small): one by one.
-            for (const auto& e : group) edges->push_back(e), start->push_back(edges->size());
-            continue;
+// The Regions schedule (CcvtSchedule): a G x G grid of regions, G = 3K. Region (cx, cy) has
+// colour (cy mod 3, cx mod 3); the K^2 regions of one colour are slots [colour K^2,
+// (colour + 1) K^2), and slot 9 K^2 holds the edges between non-adjacent regions. An edge
+// (i < j) belongs to the region of i when j's region is one of its 8 neighbours or itself.
+// `order` lists the edges slot by slot, each slot's in edge order; slot s is
+// order[start[s], start[s + 1]).
+constexpr double kSitesPerRegion = 24;
+int RegionsPerColourSide(size_t n) { return int(std::sqrt(double(n) / kSitesPerRegion) / 3); }
+
+struct RegionSchedule {
+    int k = 2;  // regions per colour along each axis (G = 3k)
+    std::vector<uint32_t> order;
+    std::vector<size_t> start;
+    std::vector<uint32_t> slotOf;  // per site: the slot of its region
+
+    void Build(const std::vector<Point2d>& sites, const std::vector<std::pair<int, int>>& edges) {
+        const int g = 3 * k;
+        const size_t perColour = size_t(k) * size_t(k), longSlot = 9 * perColour;
+        auto cell = [g](double v) { return std::min(g - 1, int(v * g)); };
+        slotOf.resize(sites.size());
+        std::vector<int> cx(sites.size()), cy(sites.size());
+        for (size_t i = 0; i < sites.size(); ++i) {
+            cx[i] = cell(sites[i].x), cy[i] = cell(sites[i].y);
+            size_t colour = size_t(cy[i] % 3) * 3 + size_t(cx[i] % 3);
+            slotOf[i] = uint32_t(colour * perColour + size_t(cy[i] / 3) * size_t(k) + size_t(cx[i] / 3));
         }
-        edges->insert(edges->end(), group.begin(), group.end());
-        start->push_back(edges->size());
+        auto adjacent = [g](int a, int b) {
+            int d = ((b - a) % g + g) % g;
+            return d <= 1 || d == g - 1;
+        };
+        std::vector<uint32_t> slot(edges.size());
+        start.assign(longSlot + 2, 0);
+        for (size_t e = 0; e < edges.size(); ++e) {
+            size_t i = size_t(edges[e].first), j = size_t(edges[e].second);
+            slot[e] = adjacent(cx[i], cx[j]) && adjacent(cy[i], cy[j]) ? slotOf[i] : uint32_t(longSlot);
+            ++start[slot[e] + 1];
+        }
+        for (size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+        order.resize(edges.size());
+        std::vector<size_t> fill(start.begin(), start.end() - 1);
+        for (size_t e = 0; e < edges.size(); ++e) order[fill[slot[e]]++] = uint32_t(e);
     }
+};
+
+// One splitmix64 step.
+inline uint64_t SplitMix(uint64_t* state) {
+    uint64_t z = (*state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+// Re-jitters one unrestricted block (site (fx, fy), c samples, stored in the site's frame):
+// every sample gets a fresh position in its stratum of the cols x rows jittered grid, one
+// splitmix64 step per sample from `state`. The reference is the scalar loop in
+// CapacityConstrainedOptimize (used with a region); this is the same arithmetic on (x, y)
+// pairs in SSE2 registers -- the same IEEE operations in the same precision, so the same bits.
+void RedrawBlock(Sample* __restrict b, size_t c, float fx, float fy, uint64_t state, double cols,
+                 double rows) {
+#if defined(__SSE2__)
+    const __m128d scale = _mm_set_pd(rows, cols), last = _mm_set_pd(rows - 1, cols - 1);
+    const __m128d two32 = _mm_set1_pd(0x1p-32), bias = _mm_set1_pd(2147483648.0);
+    const __m128d half = _mm_set1_pd(0.5), oneHalf = _mm_set1_pd(1.5);
+    const __m128d mHalf = _mm_set1_pd(-0.5), mOneHalf = _mm_set1_pd(-1.5), one = _mm_set1_pd(1.0);
+    const __m128i flip = _mm_set1_epi32(int(0x80000000u));
+    const __m128 onef = _mm_set1_ps(1.0f), zerof = _mm_setzero_ps();
+    const __m128 f = _mm_setr_ps(fx, fy, 0.0f, 0.0f);
+    for (size_t k = 0; k < c; ++k) {
+        Sample& p = b[k];
+        __m128 pf = _mm_loadl_pi(zerof, reinterpret_cast<const __m64*>(&p));
+        __m128d w;
+        if (p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1) {
+            w = _mm_cvtps_pd(pf);
+        } else {
+            double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+            double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+            w = _mm_set_pd(wy, wx);
+        }
+        // Truncation is floor for these non-negative products (below 2^31).
+        __m128d cell = _mm_min_pd(_mm_cvtepi32_pd(_mm_cvttpd_epi32(_mm_mul_pd(w, scale))), last);
+        uint64_t z = SplitMix(&state);
+        // The two 32-bit halves as exact doubles (unsigned via the sign flip).
+        __m128d u = _mm_add_pd(
+            _mm_cvtepi32_pd(_mm_xor_si128(_mm_cvtsi64_si128(int64_t(z)), flip)), bias);
+        __m128d nd = _mm_div_pd(_mm_add_pd(cell, _mm_mul_pd(u, two32)), scale);
+        __m128 n = _mm_cvtpd_ps(nd);
+        n = _mm_andnot_ps(_mm_cmpge_ps(n, onef), n);  // 1.0f wraps to 0
+        __m128d d = _mm_cvtps_pd(_mm_sub_ps(n, f));  // in (-1, 1)
+        // RoundSmall: +1 beyond 0.5, +1 more from 1.5, the same below zero.
+        __m128d r = _mm_sub_pd(
+            _mm_add_pd(_mm_and_pd(_mm_cmpgt_pd(d, half), one), _mm_and_pd(_mm_cmpge_pd(d, oneHalf), one)),
+            _mm_add_pd(_mm_and_pd(_mm_cmplt_pd(d, mHalf), one), _mm_and_pd(_mm_cmple_pd(d, mOneHalf), one)));
+        __m128 q = _mm_add_ps(f, _mm_cvtpd_ps(_mm_sub_pd(d, r)));
+        _mm_storel_pi(reinterpret_cast<__m64*>(&p), q);
+    }
+#else
+    for (size_t k = 0; k < c; ++k) {
+        Sample& p = b[k];
+        double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+        double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+        double cx = std::min(cols - 1, double(int64_t(wx * cols)));
+        double cy = std::min(rows - 1, double(int64_t(wy * rows)));
+        uint64_t z = SplitMix(&state);
+        float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / cols);
+        float ny = float((cy + double(z >> 32) * 0x1p-32) / rows);
+        if (nx >= 1.0f) nx = 0.0f;
+        if (ny >= 1.0f) ny = 0.0f;
+        double dx = nx - fx, dy = ny - fy;
+        p.x = fx + float(dx - RoundSmall(dx));
+        p.y = fy + float(dy - RoundSmall(dy));
+    }
+#endif
 }
 
 // Restricted runs: the samples of the area the points represent. Jittered samples outside D
@@ -460,7 +549,10 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     };
     tbb::enumerable_thread_specific<Scratch> scratch([c] { return Scratch(c); });
     std::vector<uint32_t> version(n, 1);
-    std::vector<size_t> colourStart;  // edges grouped into matchings (no shared site)
+    const bool regions = options.schedule == CcvtSchedule::Regions ||
+                         (options.schedule == CcvtSchedule::Auto && RegionsPerColourSide(n) >= 2);
+    RegionSchedule schedule;
+    schedule.k = std::max(2, RegionsPerColourSide(n));
     std::vector<char> swapped;
     std::vector<double> moves;
     std::vector<std::pair<int, int>> edges;
@@ -468,48 +560,43 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     std::vector<int> idx;
     std::vector<Point2d> pos;
     detail::PeriodicDelaunay dt;
+    // Fresh jitter inside every sample's stratum before iteration `iter` (> 0): the
+    // assignment stays almost valid (the swaps repair the boundaries), but the sites no
+    // longer stall in the gaps of one fixed discrete sample set. One splitmix64 step per
+    // sample in site order: site i starts at step i c, so the sites are redrawn in parallel
+    // with the same numbers as one after the other.
+    auto redraw = [&](size_t i, int iter) {
+        uint64_t state0 = options.seed * 0x9e3779b97f4a7c15ull + uint64_t(iter) * 0xbf58476d1ce4e5b9ull;
+        uint64_t state = state0 + uint64_t(i) * uint64_t(c) * 0x9e3779b97f4a7c15ull;
+        float fx = float(sites[i].x), fy = float(sites[i].y);
+        if (!region) {
+            RedrawBlock(&blocks[i * c], c, fx, fy, state, double(jitterCols), double(jitterRows));
+            return;
+        }
+        for (size_t k = 0; k < c; ++k) {
+            Sample& p = blocks[i * c + k];
+            // Most samples lie in [0, 1) (the frames keep them near their site): no
+            // floor call for those.
+            double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+            double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+            // Truncation is floor for these non-negative products.
+            double cx = std::min(double(jitterCols - 1), double(int64_t(wx * double(jitterCols))));
+            double cy = std::min(double(jitterRows - 1), double(int64_t(wy * double(jitterRows))));
+            // splitmix64: one 64-bit value gives both 32-bit offsets.
+            uint64_t z = SplitMix(&state);
+            float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / jitterCols);
+            float ny = float((cy + double(z >> 32) * 0x1p-32) / jitterRows);
+            if (nx >= 1.0f) nx = 0.0f;
+            if (ny >= 1.0f) ny = 0.0f;
+            // Restricted: a sample in D stays where it is, and none is redrawn into D.
+            if (inD(wx, wy) || inD(nx, ny)) continue;
+            double dx = nx - fx, dy = ny - fy;  // in (-1, 1)
+            p.x = fx + float(dx - RoundSmall(dx));
+            p.y = fy + float(dy - RoundSmall(dy));
+        }
+    };
     int it = 0;
     for (; it < options.maxIterations; ++it) {
-        if (options.rejitter && it > 0) {
-            // Fresh jitter inside every sample's stratum: the assignment stays almost valid
-            // (the swaps repair the boundaries), but the sites no longer stall in the gaps of
-            // one fixed discrete sample set.
-            uint64_t state0 = options.seed * 0x9e3779b97f4a7c15ull + uint64_t(it) * 0xbf58476d1ce4e5b9ull;
-            // One splitmix64 step per sample in site order: site i starts at step i c, so the
-            // sites are redrawn in parallel with the same numbers as one after the other.
-            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
-            for (size_t i = range.begin(); i < range.end(); ++i) {
-                uint64_t state = state0 + uint64_t(i) * uint64_t(c) * 0x9e3779b97f4a7c15ull;
-                float fx = float(sites[i].x), fy = float(sites[i].y);
-                for (size_t k = 0; k < c; ++k) {
-                    Sample& p = blocks[i * c + k];
-                    // Most samples lie in [0, 1) (the frames keep them near their site): no
-                    // floor call for those.
-                    double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
-                    double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
-                    // Truncation is floor for these non-negative products.
-                    double cx = std::min(double(jitterCols - 1),
-                                         double(int64_t(wx * double(jitterCols))));
-                    double cy = std::min(double(jitterRows - 1),
-                                         double(int64_t(wy * double(jitterRows))));
-                    // splitmix64: one 64-bit value gives both 32-bit offsets.
-                    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-                    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-                    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-                    z ^= z >> 31;
-                    float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / jitterCols);
-                    float ny = float((cy + double(z >> 32) * 0x1p-32) / jitterRows);
-                    if (nx >= 1.0f) nx = 0.0f;
-                    if (ny >= 1.0f) ny = 0.0f;
-                    // Restricted: a sample in D stays where it is, and none is redrawn into D.
-                    if (region && (inD(wx, wy) || inD(nx, ny))) continue;
-                    double dx = nx - fx, dy = ny - fy;  // in (-1, 1)
-                    p.x = fx + float(dx - RoundSmall(dx));
-                    p.y = fy + float(dy - RoundSmall(dy));
-                }
-            }
-            });
-        }
         // Neighbouring sites: the Delaunay edges.
         if (!dt.Build(sites, error)) return false;
         edges.clear();
@@ -520,11 +607,11 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         }
         std::sort(edges.begin(), edges.end());
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-        if (options.parallelExchanges) ColourEdges(n, &edges, &colourStart);
+        if (regions) schedule.Build(sites, edges);
         checked.assign(edges.size(), {0, 0});
-        // Exchanges of one pair touch only its two blocks: the edges are grouped into
-        // matchings (greedy edge colouring in edge order), processed one after the other, the
-        // pairs of a matching in parallel. The schedule does not depend on the thread count.
+        // Exchanges of one pair touch only its two blocks and versions (and its own entries
+        // of checked and swapped): pairs without a common site can run in parallel, and
+        // their results do not depend on which runs first.
         auto exchangePair = [&](size_t e, Scratch& sc) -> bool {
             int i = edges[e].first, j = edges[e].second;
             if (checked[e].first == version[i] && checked[e].second == version[j]) return false;
@@ -610,15 +697,22 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         long long swaps = 0;
         for (int sweep = 0; sweep < options.maxSweeps; ++sweep) {
             swapped.assign(edges.size(), 0);
-            if (options.parallelExchanges) {
-                for (size_t col = 0; col + 1 < colourStart.size(); ++col)
-                    tbb::parallel_for(tbb::blocked_range<size_t>(colourStart[col], colourStart[col + 1], 16),
+            if (regions) {
+                // The regions of one colour in parallel, the colours one after the other;
+                // then the edges between non-adjacent regions. The same exchanges in the same
+                // order per pair of blocks whatever the thread count.
+                const size_t perColour = size_t(schedule.k) * size_t(schedule.k);
+                auto runSlots = [&](size_t s0, size_t s1, Scratch& sc) {
+                    for (size_t e = schedule.start[s0]; e < schedule.start[s1]; ++e)
+                        swapped[schedule.order[e]] = exchangePair(schedule.order[e], sc);
+                };
+                for (size_t colour = 0; colour < 9; ++colour)
+                    tbb::parallel_for(tbb::blocked_range<size_t>(colour * perColour, (colour + 1) * perColour, 1),
                                       [&](const tbb::blocked_range<size_t>& range) {
-                                          Scratch& sc = scratch.local();
-                                          for (size_t e = range.begin(); e < range.end(); ++e)
-                                              swapped[e] = exchangePair(e, sc);
+                                          runSlots(range.begin(), range.end(), scratch.local());
                                       });
-            } else {  // sorted edge order, one after the other (site by site: cache friendly)
+                runSlots(9 * perColour, 9 * perColour + 1, scratch.local());
+            } else {  // sorted edge order, one after the other (site by site)
                 Scratch& sc = scratch.local();
                 for (size_t e = 0; e < edges.size(); ++e) swapped[e] = exchangePair(e, sc);
             }
@@ -627,11 +721,17 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             swaps += sweepSwaps;
             if (sweepSwaps == 0) break;
         }
-        // Move the movable sites to their centroids.
+        // Move the movable sites to their centroids, and re-jitter every block for the next
+        // iteration while it is in cache (it depends only on the block and its site).
         // Each site reads only its own block: in parallel, the largest move reduced after.
         moves.assign(n, 0.0);
-        tbb::parallel_for(tbb::blocked_range<size_t>(fixedCount, n, 64), [&](const tbb::blocked_range<size_t>& range) {
+        const bool redrawNext = options.rejitter && it + 1 < options.maxIterations;
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t i = range.begin(); i < range.end(); ++i) {
+            if (i < fixedCount) {
+                if (redrawNext) redraw(i, it + 1);
+                continue;
+            }
             Sample* b = &blocks[i * c];
             double sx = 0, sy = 0;
             Point2d si = sites[i];
@@ -658,6 +758,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             if (move > 0) ++version[i];
             moves[i] = move;
             sites[i] = w;
+            if (redrawNext) redraw(i, it + 1);
         }
         });
         double maxMove = 0;

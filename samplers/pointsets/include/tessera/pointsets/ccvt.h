@@ -48,6 +48,19 @@ namespace tessera::pointsets {
 //    was tried too: no gain in deltaX without the discs, and E' grew by 10-30%.)
 enum class CcvtRestrictedStep { Thesis, Improved };
 
+// How the pair exchanges of a sweep are ordered. Both are deterministic whatever the thread
+// count; they visit the pairs in different orders, so they give different points (of the
+// same quality, docs/pointset-optimizers.md).
+//  - Sorted: the Delaunay edges in index order, one after the other (the only order before
+//    issue 16; small sets and the tile-set builds, whose shipped files it reproduces).
+//  - Regions: the torus is cut into a G x G grid of regions (G a multiple of 3, about 24
+//    sites a region); an edge belongs to the region of its lower-index site. Regions of one
+//    of the 3 x 3 colours are 3 apart, so the edges of different regions of one colour touch
+//    disjoint sites: they run in parallel (oneTBB), one colour after the other, each region's
+//    edges in index order; the few edges between non-adjacent regions follow, serially. A
+//    region's blocks stay in cache, unlike the whole set's in the sorted order.
+enum class CcvtSchedule { Auto, Sorted, Regions };
+
 struct CcvtOptions {
     int samplesPerSite = 1024;  // resolution m/n (the thesis used 16384)
     int maxIterations = 80;     // cap on Lloyd-like iterations
@@ -66,13 +79,9 @@ struct CcvtOptions {
     double relaxation = 1.8;
     size_t fixedCount = 0;                         // the first sites are not moved
     const DisallowedRegion* disallowed = nullptr;  // moved sites never enter it
-    // Pair exchanges in parallel: the Delaunay edges grouped into matchings (no shared site),
-    // the pairs of a matching in parallel; deterministic whatever the thread count, but a
-    // different exchange order from the serial sorted one (other points, same quality). Off by
-    // default: measured on the loaded 2-core machine it cost ~20% more CPU and gave no wall
-    // gain (docs/pointset-optimizers.md); the tile-set builder parallelises across tiles.
-    // Re-jittering and the centroid steps run in parallel either way (same results).
-    bool parallelExchanges = false;
+    // Order of the pair exchanges (CcvtSchedule); Auto: Regions for sets large enough to have
+    // a grid of at least 6 x 6 regions (about 1000 sites), Sorted below.
+    CcvtSchedule schedule = CcvtSchedule::Auto;
     CcvtRestrictedStep restrictedStep = CcvtRestrictedStep::Improved;
     // Improved step: moved sites keep at least this distance (relative to dmax) from every
     // fixed site; a step into that disc is pushed out radially (0: off).
