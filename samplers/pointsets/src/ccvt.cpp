@@ -122,6 +122,40 @@ float ProjectBlock(const Sample* __restrict b, size_t c, float ux, float uy, flo
     return m;
 }
 
+// One sample's key, the same operations as ProjectBlock's.
+inline float KeyOf(Sample p, float ux, float uy, float off) {
+#if defined(__SSE2__)
+    __m128 k = _mm_sub_ss(_mm_add_ss(_mm_mul_ss(_mm_set_ss(p.x), _mm_set_ss(ux)),
+                                     _mm_mul_ss(_mm_set_ss(p.y), _mm_set_ss(uy))),
+                          _mm_set_ss(off));
+    return _mm_cvtss_f32(k);
+#else
+    return p.x * ux + p.y * uy - off;
+#endif
+}
+
+// The largest (Max) or smallest value of v[0, n), n >= 1.
+template <bool Max>
+float Extreme(const float* v, size_t n) {
+    size_t k = 0;
+    float m = v[0];
+#if defined(__SSE2__)
+    if (n >= 8) {
+        __m128 a = _mm_loadu_ps(v), b = _mm_loadu_ps(v + 4);
+        for (k = 8; k + 8 <= n; k += 8) {
+            a = Max ? _mm_max_ps(a, _mm_loadu_ps(v + k)) : _mm_min_ps(a, _mm_loadu_ps(v + k));
+            b = Max ? _mm_max_ps(b, _mm_loadu_ps(v + k + 4)) : _mm_min_ps(b, _mm_loadu_ps(v + k + 4));
+        }
+        float lanes[8];
+        _mm_storeu_ps(lanes, a);
+        _mm_storeu_ps(lanes + 4, b);
+        for (float l : lanes) m = Max ? std::max(m, l) : std::min(m, l);
+    }
+#endif
+    for (; k < n; ++k) m = Max ? std::max(m, v[k]) : std::min(m, v[k]);
+    return m;
+}
+
 // Position of the first largest (Max) or smallest value of v[0, n), n >= 1.
 template <bool Max>
 size_t FirstExtreme(const float* v, size_t n) {
@@ -544,11 +578,12 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         std::vector<float> keyI, keyJ, scanI, scanJ;
         std::vector<uint32_t> idxI, idxJ;
         std::vector<uint64_t> candI, candJ;
+        std::vector<uint32_t> movedI, movedJ;  // positions exchanged by the last pair
         explicit Scratch(size_t c)
-            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(c), candJ(c) {}
+            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(c), candJ(c),
+              movedI(c), movedJ(c) {}
     };
     tbb::enumerable_thread_specific<Scratch> scratch([c] { return Scratch(c); });
-    std::vector<uint32_t> version(n, 1);
     const bool regions = options.schedule == CcvtSchedule::Regions ||
                          (options.schedule == CcvtSchedule::Auto && RegionsPerColourSide(n) >= 2);
     RegionSchedule schedule;
@@ -556,7 +591,21 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     std::vector<char> swapped;
     std::vector<double> moves;
     std::vector<std::pair<int, int>> edges;
-    std::vector<std::pair<uint32_t, uint32_t>> checked;
+    // Per edge (i < j), in i's frame: u = s_j - s_i, key(p) = p.x ux + p.y uy - off (off
+    // for samples of i, offJ for samples of j, which are stored in j's frame, k apart).
+    struct EdgeFrame {
+        float ux, uy, off, offJ, kx, ky;
+    };
+    std::vector<EdgeFrame> frames;
+    // Which pairs need a look (exact, so the same exchanges as visiting every pair whose
+    // blocks changed): after a pair is looked at, all keys of i are <= theta <= all keys
+    // of j. Exchanges elsewhere only take samples away from i or j (harmless) and bring
+    // others in: a sample entering i with a key above gainI, or j below gainJ (theta with a
+    // small margin for rounding), marks the pair dirty on that side. Each side is written
+    // only by pairs sharing that site, so regions in parallel never write the same flag.
+    std::vector<float> gainI, gainJ;
+    std::vector<char> dirtyI, dirtyJ;
+    std::vector<uint32_t> incidentStart, incident;  // per site: its edges, in edge order
     std::vector<int> idx;
     std::vector<Point2d> pos;
     detail::PeriodicDelaunay dt;
@@ -608,24 +657,69 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         std::sort(edges.begin(), edges.end());
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
         if (regions) schedule.Build(sites, edges);
-        checked.assign(edges.size(), {0, 0});
-        // Exchanges of one pair touch only its two blocks and versions (and its own entries
-        // of checked and swapped): pairs without a common site can run in parallel, and
-        // their results do not depend on which runs first.
-        auto exchangePair = [&](size_t e, Scratch& sc) -> bool {
+        frames.resize(edges.size());
+        incidentStart.assign(n + 1, 0);
+        for (size_t e = 0; e < edges.size(); ++e) {
             int i = edges[e].first, j = edges[e].second;
-            if (checked[e].first == version[i] && checked[e].second == version[j]) return false;
+            Point2d si = sites[i], sj = sites[j];
+            EdgeFrame& f = frames[e];
+            f.kx = float(-RoundSmall(sj.x - si.x)), f.ky = float(-RoundSmall(sj.y - si.y));
+            f.ux = float(sj.x + f.kx - si.x), f.uy = float(sj.y + f.ky - si.y);
+            float ox = float(si.x), oy = float(si.y);
+            f.off = ox * f.ux + oy * f.uy, f.offJ = (ox - f.kx) * f.ux + (oy - f.ky) * f.uy;
+            ++incidentStart[size_t(i) + 1], ++incidentStart[size_t(j) + 1];
+        }
+        for (size_t i = 0; i < n; ++i) incidentStart[i + 1] += incidentStart[i];
+        incident.resize(2 * edges.size());
+        {
+            std::vector<uint32_t> fill(incidentStart.begin(), incidentStart.end() - 1);
+            for (size_t e = 0; e < edges.size(); ++e)
+                incident[fill[size_t(edges[e].first)]++] = uint32_t(e),
+                incident[fill[size_t(edges[e].second)]++] = uint32_t(e);
+        }
+        // Every pair is looked at in the first sweep (the blocks were re-jittered, the
+        // sites moved).
+        gainI.assign(edges.size(), 0), gainJ.assign(edges.size(), 0);
+        dirtyI.assign(edges.size(), 1), dirtyJ.assign(edges.size(), 1);
+        // Samples entered site s's block at `pos`: mark its other pairs that they may affect.
+        auto entered = [&](int s, size_t except, const uint32_t* pos, size_t count) {
+            const Sample* b = &blocks[size_t(s) * c];
+            for (size_t q = incidentStart[size_t(s)]; q < incidentStart[size_t(s) + 1]; ++q) {
+                size_t e = incident[q];
+                if (e == except) continue;
+                const EdgeFrame& f = frames[e];
+                if (edges[e].first == s) {
+                    if (dirtyI[e]) continue;
+                    for (size_t k = 0; k < count; ++k)
+                        if (KeyOf(b[pos[k]], f.ux, f.uy, f.off) > gainI[e]) {
+                            dirtyI[e] = 1;
+                            break;
+                        }
+                } else {
+                    if (dirtyJ[e]) continue;
+                    for (size_t k = 0; k < count; ++k)
+                        if (KeyOf(b[pos[k]], f.ux, f.uy, f.offJ) < gainJ[e]) {
+                            dirtyJ[e] = 1;
+                            break;
+                        }
+                }
+            }
+        };
+        // Exchanges of one pair touch only its two blocks and the dirty flags of their sides
+        // (and its own entries of the edge arrays): pairs without a common site can run in
+        // parallel, and their results do not depend on which runs first.
+        auto exchangePair = [&](size_t e, Scratch& sc) -> bool {
+            if (!dirtyI[e] && !dirtyJ[e]) return false;
+            dirtyI[e] = dirtyJ[e] = 0;
+            int i = edges[e].first, j = edges[e].second;
             // Project the pooled samples onto the direction i -> j (in i's frame): the
             // c smallest projections go to i (the exact optimum for two sites).
-            Point2d si = sites[i], sj = sites[j];
-            float kx = float(-RoundSmall(sj.x - si.x)), ky = float(-RoundSmall(sj.y - si.y));
-            float ux = float(sj.x + kx - si.x), uy = float(sj.y + ky - si.y);
-            float ox = float(si.x), oy = float(si.y);
+            const EdgeFrame& f = frames[e];
+            const float kx = f.kx, ky = f.ky, ux = f.ux, uy = f.uy, offI = f.off, offJ = f.offJ;
             Sample* bi = &blocks[size_t(i) * c];
             Sample* bj = &blocks[size_t(j) * c];
-            // key = (p - s_i) . u, as p.x ux + p.y uy - offset.
-            float offI = ox * ux + oy * uy, offJ = (ox - kx) * ux + (oy - ky) * uy;
             bool any = false;
+            size_t moved = 0;
             float maxI = ProjectBlock<true>(bi, c, ux, uy, offI, sc.keyI.data());
             float minJ = ProjectBlock<false>(bj, c, ux, uy, offJ, sc.keyJ.data());
             if (maxI > minJ) {
@@ -642,6 +736,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                     Sample& q = bj[b];
                     Sample toI{q.x + kx, q.y + ky}, toJ{p.x - kx, p.y - ky};
                     p = toI, q = toJ;
+                    sc.movedI[moved] = a, sc.movedJ[moved] = b, ++moved;
                 };
                 // Few candidates change owner (about one in nine): the first pairs are
                 // found by vector scans of the candidates' keys (first position on ties,
@@ -688,10 +783,29 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                         std::pop_heap(hJ, hJ + nJ--, later);
                     }
                 }
-                ++version[i], ++version[j];
                 any = true;
+                // The keys of the samples that came in, as the next look would compute them.
+                for (size_t k = 0; k < moved; ++k) {
+                    sc.keyI[sc.movedI[k]] = KeyOf(bi[sc.movedI[k]], ux, uy, offI);
+                    sc.keyJ[sc.movedJ[k]] = KeyOf(bj[sc.movedJ[k]], ux, uy, offJ);
+                }
+                maxI = Extreme<true>(sc.keyI.data(), c);
+                minJ = Extreme<false>(sc.keyJ.data(), c);
+                entered(i, e, sc.movedI.data(), moved);
+                entered(j, e, sc.movedJ.data(), moved);
             }
-            checked[e] = {version[i], version[j]};
+            if (maxI <= minJ) {
+                // Any theta in [maxI, minJ]; the margin covers rounding differences between
+                // KeyOf and ProjectBlock (none in a default build).
+                float theta = std::min(minJ, std::max(maxI, 0.5f * maxI + 0.5f * minJ));
+                float margin = 1e-4f * (ux * ux + uy * uy);
+                gainI[e] = theta - margin, gainJ[e] = theta + margin;
+            } else {
+                // Still a violation (moving between frames rounds): as before, looked at
+                // again once either block changes.
+                gainI[e] = -std::numeric_limits<float>::infinity();
+                gainJ[e] = std::numeric_limits<float>::infinity();
+            }
             return any;
         };
         long long swaps = 0;
@@ -755,7 +869,6 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             if (shiftX != 0 || shiftY != 0)  // the site wrapped: move its frame along
                 for (size_t k = 0; k < c; ++k) b[k].x += shiftX, b[k].y += shiftY;
             double move = std::sqrt(detail::TorusDistance2(w, si)) / dmax;
-            if (move > 0) ++version[i];
             moves[i] = move;
             sites[i] = w;
             if (redrawNext) redraw(i, it + 1);
