@@ -19,6 +19,7 @@
 #include <emmintrin.h>
 #endif
 
+
 #include "periodic_delaunay.h"
 #include "tessera/pointsets/generators.h"
 #include "tessera/pointsets/metrics.h"
@@ -580,7 +581,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         std::vector<uint64_t> candI, candJ;
         std::vector<uint32_t> movedI, movedJ;  // positions exchanged by the last pair
         explicit Scratch(size_t c)
-            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(c), candJ(c),
+            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(2 * c), candJ(2 * c),
               movedI(c), movedJ(c) {}
     };
     tbb::enumerable_thread_specific<Scratch> scratch([c] { return Scratch(c); });
@@ -681,8 +682,8 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         // sites moved).
         gainI.assign(edges.size(), 0), gainJ.assign(edges.size(), 0);
         dirtyI.assign(edges.size(), 1), dirtyJ.assign(edges.size(), 1);
-        // Samples entered site s's block at `pos`: mark its other pairs that they may affect.
-        auto entered = [&](int s, size_t except, const uint32_t* pos, size_t count) {
+        // Samples entered site s's block at positions `at`: mark its other pairs that they may affect.
+        auto entered = [&](int s, size_t except, const uint32_t* at, size_t count) {
             const Sample* b = &blocks[size_t(s) * c];
             for (size_t q = incidentStart[size_t(s)]; q < incidentStart[size_t(s) + 1]; ++q) {
                 size_t e = incident[q];
@@ -691,14 +692,14 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 if (edges[e].first == s) {
                     if (dirtyI[e]) continue;
                     for (size_t k = 0; k < count; ++k)
-                        if (KeyOf(b[pos[k]], f.ux, f.uy, f.off) > gainI[e]) {
+                        if (KeyOf(b[at[k]], f.ux, f.uy, f.off) > gainI[e]) {
                             dirtyI[e] = 1;
                             break;
                         }
                 } else {
                     if (dirtyJ[e]) continue;
                     for (size_t k = 0; k < count; ++k)
-                        if (KeyOf(b[pos[k]], f.ux, f.uy, f.offJ) < gainJ[e]) {
+                        if (KeyOf(b[at[k]], f.ux, f.uy, f.offJ) < gainJ[e]) {
                             dirtyJ[e] = 1;
                             break;
                         }
@@ -758,29 +759,38 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                     sc.scanI[pa] = -inf, sc.scanJ[pb] = inf;
                 }
                 if (!done && t < tMax) {
-                    // Many exchanges (early iterations): min-heaps of the remaining
-                    // candidates packed as (key in an order-preserving integer form, index)
-                    // hand them out in the same order, O(m + t log m).
+                    // Many exchanges (early iterations): linear-time selection (Li et al.
+                    // 2010) instead of one by one. The remaining candidates are packed as
+                    // (key in an order-preserving integer form, side, index) with ties
+                    // between the sides going to i and, within a side, ordered as the one-by-
+                    // one exchange takes them (i: lowest index first from the top, j: from
+                    // the bottom); i keeps the nI smallest of the pool. Those that change
+                    // owner are paired k-th largest of i with k-th smallest of j, as taking
+                    // them one by one would: the same blocks, sample for sample.
+                    uint64_t* pool = sc.candI.data();
                     size_t hn = 0;
-                    for (size_t k = 0; k < nI; ++k)  // descending keys
+                    for (size_t k = 0; k < nI; ++k)
                         if (sc.scanI[k] != -inf)
-                            sc.candI[hn++] = uint64_t(~OrderedBits(sc.scanI[k])) << 32 | sc.idxI[k];
-                    nI = hn, hn = 0;
-                    for (size_t k = 0; k < nJ; ++k)  // ascending keys
+                            pool[hn++] = uint64_t(OrderedBits(sc.scanI[k])) << 32 |
+                                         (~sc.idxI[k] & 0x7fffffffu);
+                    size_t keepI = hn;
+                    for (size_t k = 0; k < nJ; ++k)
                         if (sc.scanJ[k] != inf)
-                            sc.candJ[hn++] = uint64_t(OrderedBits(sc.scanJ[k])) << 32 | sc.idxJ[k];
-                    nJ = hn;
-                    uint64_t* hI = sc.candI.data();
-                    uint64_t* hJ = sc.candJ.data();
-                    std::greater<uint64_t> later;
-                    std::make_heap(hI, hI + nI, later);
-                    std::make_heap(hJ, hJ + nJ, later);
-                    while (nI > 0 && nJ > 0) {
-                        uint32_t a = uint32_t(hI[0]), b = uint32_t(hJ[0]);
-                        if (!(sc.keyI[a] > sc.keyJ[b])) break;
-                        exchange(a, b);
-                        std::pop_heap(hI, hI + nI--, later);
-                        std::pop_heap(hJ, hJ + nJ--, later);
+                            pool[hn++] = uint64_t(OrderedBits(sc.scanJ[k])) << 32 | 0x80000000u | sc.idxJ[k];
+                    if (keepI > 0 && keepI < hn) {
+                        std::nth_element(pool, pool + keepI, pool + hn);
+                        uint64_t* outI = sc.candJ.data();  // i's candidates that go to j
+                        size_t nOut = 0;
+                        for (size_t k = keepI; k < hn; ++k)
+                            if (!(pool[k] & 0x80000000u)) outI[nOut++] = pool[k];
+                        uint64_t* inI = outI + nOut;  // j's candidates that go to i
+                        size_t nIn = 0;
+                        for (size_t k = 0; k < keepI; ++k)
+                            if (pool[k] & 0x80000000u) inI[nIn++] = pool[k];
+                        std::sort(outI, outI + nOut, std::greater<uint64_t>());
+                        std::sort(inI, inI + nIn);
+                        for (size_t k = 0; k < nOut; ++k)
+                            exchange(~uint32_t(outI[k]) & 0x7fffffffu, uint32_t(inI[k]) & 0x7fffffffu);
                     }
                 }
                 any = true;
@@ -808,6 +818,19 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             }
             return any;
         };
+        // The next pair's blocks are fetched while this one is exchanged (a pair's second
+        // block is rarely in cache; no effect on the results).
+        auto prefetchPair = [&](size_t e) {
+#if defined(__SSE2__)
+            if (!dirtyI[e] && !dirtyJ[e]) return;
+            for (int s : {edges[e].first, edges[e].second}) {
+                const char* b = reinterpret_cast<const char*>(&blocks[size_t(s) * c]);
+                for (size_t off = 0; off < c * sizeof(Sample); off += 64) _mm_prefetch(b + off, _MM_HINT_T0);
+            }
+#else
+            (void)e;
+#endif
+        };
         long long swaps = 0;
         for (int sweep = 0; sweep < options.maxSweeps; ++sweep) {
             swapped.assign(edges.size(), 0);
@@ -817,8 +840,11 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 // order per pair of blocks whatever the thread count.
                 const size_t perColour = size_t(schedule.k) * size_t(schedule.k);
                 auto runSlots = [&](size_t s0, size_t s1, Scratch& sc) {
-                    for (size_t e = schedule.start[s0]; e < schedule.start[s1]; ++e)
+                    size_t end = schedule.start[s1];
+                    for (size_t e = schedule.start[s0]; e < end; ++e) {
+                        if (e + 1 < end) prefetchPair(schedule.order[e + 1]);
                         swapped[schedule.order[e]] = exchangePair(schedule.order[e], sc);
+                    }
                 };
                 for (size_t colour = 0; colour < 9; ++colour)
                     tbb::parallel_for(tbb::blocked_range<size_t>(colour * perColour, (colour + 1) * perColour, 1),
@@ -828,7 +854,10 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 runSlots(9 * perColour, 9 * perColour + 1, scratch.local());
             } else {  // sorted edge order, one after the other (site by site)
                 Scratch& sc = scratch.local();
-                for (size_t e = 0; e < edges.size(); ++e) swapped[e] = exchangePair(e, sc);
+                for (size_t e = 0; e < edges.size(); ++e) {
+                    if (e + 1 < edges.size()) prefetchPair(e + 1);
+                    swapped[e] = exchangePair(e, sc);
+                }
             }
             long long sweepSwaps = 0;
             for (char w : swapped) sweepSwaps += w;
