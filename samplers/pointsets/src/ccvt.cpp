@@ -18,6 +18,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 
 #include "periodic_delaunay.h"
@@ -250,6 +253,53 @@ struct RegionSchedule {
     }
 };
 
+// The sums of a block's x and y in double, as the plain loop (sx += b[k].x in sample order)
+// gives. That loop is one long chain of dependent additions; when every partial sum is
+// exact, which holds if c max|v| <= 2^29 min|v| over the block's coordinates (all partial
+// sums are then multiples of the smallest ulp below 2^53 of it), any order gives the same
+// (exact) sum, so four independent chains are used. Otherwise (a coordinate within about
+// 1e-6 of zero) the plain loop.
+void BlockSum(const Sample* b, size_t c, double* sx, double* sy) {
+#if defined(__SSE2__)
+    if (c >= 4) {
+        const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+        __m128 lo = _mm_set1_ps(std::numeric_limits<float>::infinity()), hi = _mm_setzero_ps();
+        __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;  // (x, y) pairs
+        const float* f = &b[0].x;
+        size_t k = 0;
+        for (; k + 4 <= c; k += 4) {
+            __m128 a0 = _mm_loadu_ps(f + 2 * k), a1 = _mm_loadu_ps(f + 2 * k + 4);
+            __m128 m0 = _mm_and_ps(a0, absMask), m1 = _mm_and_ps(a1, absMask);
+            lo = _mm_min_ps(lo, _mm_min_ps(m0, m1));
+            hi = _mm_max_ps(hi, _mm_max_ps(m0, m1));
+            s0 = _mm_add_pd(s0, _mm_cvtps_pd(a0));
+            s1 = _mm_add_pd(s1, _mm_cvtps_pd(_mm_movehl_ps(a0, a0)));
+            s2 = _mm_add_pd(s2, _mm_cvtps_pd(a1));
+            s3 = _mm_add_pd(s3, _mm_cvtps_pd(_mm_movehl_ps(a1, a1)));
+        }
+        float l[4], h[4];
+        _mm_storeu_ps(l, lo);
+        _mm_storeu_ps(h, hi);
+        float minAbs = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+        float maxAbs = std::max(std::max(h[0], h[1]), std::max(h[2], h[3]));
+        for (size_t r = k; r < c; ++r)
+            for (float v : {b[r].x, b[r].y})
+                minAbs = std::min(minAbs, std::fabs(v)), maxAbs = std::max(maxAbs, std::fabs(v));
+        if (double(c) * double(maxAbs) <= 0x1p29 * double(minAbs)) {
+            __m128d t = _mm_add_pd(_mm_add_pd(s0, s1), _mm_add_pd(s2, s3));
+            for (; k < c; ++k) t = _mm_add_pd(t, _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&b[k]))));
+            double out[2];
+            _mm_storeu_pd(out, t);
+            *sx = out[0], *sy = out[1];
+            return;
+        }
+    }
+#endif
+    double x = 0, y = 0;
+    for (size_t k = 0; k < c; ++k) x += b[k].x, y += b[k].y;
+    *sx = x, *sy = y;
+}
+
 // One splitmix64 step.
 inline uint64_t SplitMix(uint64_t* state) {
     uint64_t z = (*state += 0x9e3779b97f4a7c15ull);
@@ -318,6 +368,61 @@ void RedrawBlock(Sample* __restrict b, size_t c, float fx, float fy, uint64_t st
         p.y = fy + float(dy - RoundSmall(dy));
     }
 #endif
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// RedrawBlock with AVX2 where the processor has it (chosen at run time): two samples a step
+// in 256-bit registers, the same IEEE operations lane by lane (no fused multiply-add), so
+// the same bits.
+__attribute__((target("avx2"))) void RedrawBlockAvx2(Sample* __restrict b, size_t c, float fx,
+                                                     float fy, uint64_t state, double cols,
+                                                     double rows) {
+    const __m256d scale = _mm256_set_pd(rows, cols, rows, cols);
+    const __m256d last = _mm256_set_pd(rows - 1, cols - 1, rows - 1, cols - 1);
+    const __m256d two32 = _mm256_set1_pd(0x1p-32), bias = _mm256_set1_pd(2147483648.0);
+    const __m256d half = _mm256_set1_pd(0.5), oneHalf = _mm256_set1_pd(1.5);
+    const __m256d mHalf = _mm256_set1_pd(-0.5), mOneHalf = _mm256_set1_pd(-1.5), one = _mm256_set1_pd(1.0);
+    const __m128i flip = _mm_set1_epi32(int(0x80000000u));
+    const __m128 onef = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), unit = _mm_set1_ps(1.0f);
+    const __m128 f = _mm_setr_ps(fx, fy, fx, fy);
+    size_t k = 0;
+    for (; k + 2 <= c; k += 2) {
+        float* p = &b[k].x;
+        __m128 pf = _mm_loadu_ps(p);
+        __m256d w;
+        if (_mm_movemask_ps(_mm_or_ps(_mm_cmplt_ps(pf, zero), _mm_cmpge_ps(pf, unit))) == 0) {
+            w = _mm256_cvtps_pd(pf);
+        } else {
+            double v[4];
+            for (int q = 0; q < 4; ++q) v[q] = p[q] >= 0 && p[q] < 1 ? p[q] : p[q] - std::floor(p[q]);
+            w = _mm256_loadu_pd(v);
+        }
+        __m256d cell = _mm256_min_pd(_mm256_cvtepi32_pd(_mm256_cvttpd_epi32(_mm256_mul_pd(w, scale))), last);
+        uint64_t z0 = SplitMix(&state), z1 = SplitMix(&state);
+        __m256d u = _mm256_add_pd(
+            _mm256_cvtepi32_pd(_mm_xor_si128(_mm_set_epi64x(int64_t(z1), int64_t(z0)), flip)), bias);
+        __m256d nd = _mm256_div_pd(_mm256_add_pd(cell, _mm256_mul_pd(u, two32)), scale);
+        __m128 n = _mm256_cvtpd_ps(nd);
+        n = _mm_andnot_ps(_mm_cmpge_ps(n, onef), n);
+        __m256d d = _mm256_cvtps_pd(_mm_sub_ps(n, f));
+        __m256d r = _mm256_sub_pd(
+            _mm256_add_pd(_mm256_and_pd(_mm256_cmp_pd(d, half, _CMP_GT_OQ), one),
+                          _mm256_and_pd(_mm256_cmp_pd(d, oneHalf, _CMP_GE_OQ), one)),
+            _mm256_add_pd(_mm256_and_pd(_mm256_cmp_pd(d, mHalf, _CMP_LT_OQ), one),
+                          _mm256_and_pd(_mm256_cmp_pd(d, mOneHalf, _CMP_LE_OQ), one)));
+        _mm_storeu_ps(p, _mm_add_ps(f, _mm256_cvtpd_ps(_mm256_sub_pd(d, r))));
+    }
+    if (k < c) RedrawBlock(b + k, c - k, fx, fy, state, cols, rows);
+}
+
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+#endif
+
+void Redraw(Sample* b, size_t c, float fx, float fy, uint64_t state, double cols, double rows) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (kHaveAvx2) return RedrawBlockAvx2(b, c, fx, fy, state, cols, rows);
+#endif
+    RedrawBlock(b, c, fx, fy, state, cols, rows);
 }
 
 // Restricted runs: the samples of the area the points represent. Jittered samples outside D
@@ -620,7 +725,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         uint64_t state = state0 + uint64_t(i) * uint64_t(c) * 0x9e3779b97f4a7c15ull;
         float fx = float(sites[i].x), fy = float(sites[i].y);
         if (!region) {
-            RedrawBlock(&blocks[i * c], c, fx, fy, state, double(jitterCols), double(jitterRows));
+            Redraw(&blocks[i * c], c, fx, fy, state, double(jitterCols), double(jitterRows));
             return;
         }
         for (size_t k = 0; k < c; ++k) {
@@ -876,9 +981,9 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 continue;
             }
             Sample* b = &blocks[i * c];
-            double sx = 0, sy = 0;
+            double sx, sy;
             Point2d si = sites[i];
-            for (size_t k = 0; k < c; ++k) sx += b[k].x, sy += b[k].y;
+            BlockSum(b, c, &sx, &sy);
             Point2d z{sx / double(c), sy / double(c)};
             // Over-relaxation: step past the centroid (1 = plain Lloyd-like step).
             Point2d relaxed{si.x + options.relaxation * (z.x - si.x),
