@@ -15,6 +15,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -71,8 +72,17 @@ void AssignBlocks(const std::vector<Point2d>& sites, std::vector<int>& siteIdx, 
     Point2d midHi = hi, midLo = lo;
     if (axis) midHi.y = midLo.y = cut.y;
     else midHi.x = midLo.x = cut.x;
-    AssignBlocks(sites, siteIdx, s0, s0 + best, samples, p0, c, 1 - axis, lo, midHi, out);
-    AssignBlocks(sites, siteIdx, s0 + best, s1, samples, p0 + best * c, c, 1 - axis, midLo, hi, out);
+    // The halves touch disjoint ranges (and sites): large ones in parallel, same result.
+    auto left = [&] { AssignBlocks(sites, siteIdx, s0, s0 + best, samples, p0, c, 1 - axis, lo, midHi, out); };
+    auto right = [&] {
+        AssignBlocks(sites, siteIdx, s0 + best, s1, samples, p0 + best * c, c, 1 - axis, midLo, hi, out);
+    };
+    if (count * c >= (size_t(1) << 16)) {
+        tbb::parallel_invoke(left, right);
+    } else {
+        left();
+        right();
+    }
 }
 
 // nearbyint(d) for |d| < 2.5 under the default rounding (ties to even: +-0.5 -> 0, +-1.5 ->
@@ -602,12 +612,14 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     };
     // Every block is stored unwrapped in its site's frame (within 1/2 of the site), so the
     // swap keys need no wrapping; moving between frames adds an integer vector (exact).
-    for (size_t i = 0; i < n; ++i)
-        for (size_t k = 0; k < c; ++k) {
-            Sample& p = blocks[i * c + k];
-            p.x = float(sites[i].x + detail::TorusDelta(p.x - sites[i].x));
-            p.y = float(sites[i].y + detail::TorusDelta(p.y - sites[i].y));
-        }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t i = range.begin(); i < range.end(); ++i)
+            for (size_t k = 0; k < c; ++k) {
+                Sample& p = blocks[i * c + k];
+                p.x = float(sites[i].x + detail::TorusDelta(p.x - sites[i].x));
+                p.y = float(sites[i].y + detail::TorusDelta(p.y - sites[i].y));
+            }
+    });
 
     double dmax = MaxMindist(n);
     double restrictedDmax = RestrictedMaxMindist(sites, fixedCount, region);
