@@ -104,17 +104,18 @@ void BM_Ccvt(benchmark::State& s) {
     if (ComputeStats(points, &stats, &error)) s.counters["energy"] = stats.energy;
 }
 // schedule: 0 auto (regions from n = 864), 1 sorted (the order before issue 16), 2 regions.
+// Time against m/n: the n:1024 rows (20 iterations), as in docs/pointset-optimizers.md.
 BENCHMARK(BM_Ccvt)
     ->ArgNames({"n", "samplesPerSite", "iterations", "schedule", "seed"})  // iterations 0: the default cap
     ->Args({4096, 1024, 0, 0, 1})->Args({4096, 1024, 0, 1, 1})
     ->Args({1024, 256, 20, 0, 1})->Args({1024, 1024, 20, 0, 1})->Args({1024, 4096, 20, 0, 1})
-    ->Args({4096, 256, 0, 0, 1})->Args({4096, 4096, 0, 0, 1})
+    ->Args({1024, 256, 20, 1, 1})->Args({1024, 1024, 20, 1, 1})->Args({1024, 4096, 20, 1, 1})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 // Quality of the two schedules over seeds (the same start points for both).
 BENCHMARK(BM_Ccvt)
     ->Name("BM_CcvtSeeds")
     ->ArgNames({"n", "samplesPerSite", "iterations", "schedule", "seed"})
-    ->ArgsProduct({{4096}, {1024}, {0}, {1, 2}, {1, 2, 3, 4, 5}})
+    ->ArgsProduct({{4096}, {1024}, {0}, {1, 2}, {1, 2, 3, 4}})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // The tile-set builder's case (thesis 4.5): the interior of a tile between the fixed points
