@@ -81,6 +81,9 @@ TEST_F(PointsCli, ErrorsAreOneLineAndLeaveNoFile) {
     EXPECT_FALSE(Exists(o));
     EXPECT_EQ(RunTool("points gen --method dart --threshold 0.99 -n 500 -q -o " + o, &out), 1);
     EXPECT_FALSE(Exists(o));
+    EXPECT_EQ(RunTool("points gen --method ccvt --schedule nosuch -n 64 -q -o " + o, &out), 1);
+    EXPECT_EQ(out, "tessera: --schedule: expected auto, sorted or regions, got 'nosuch'\n") << out;
+    EXPECT_FALSE(Exists(o));
     std::string bad = Tmp("bad.txt");
     std::ofstream(bad) << "0.1 0.2\n0.5 x\n";
     EXPECT_EQ(RunTool("points stats " + bad, &out), 1);

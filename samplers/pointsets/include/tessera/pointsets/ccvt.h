@@ -9,7 +9,10 @@
 // line between the sites, instead of Balzer-Heck's one-by-one swaps. It is found without
 // sorting the pool: only samples beyond the other block's extreme key can change owner, and
 // those are exchanged largest-of-i against smallest-of-j while that lowers the energy (vector
-// scans for the usual few, heaps for many), which gives the same partition.
+// scans for the usual few, linear-time selection for many), which gives the same partition.
+// A pair is looked at again only when a sample that entered one of its blocks (from another
+// pair) lies beyond the key that split the pair last time (exact: the same exchanges as
+// looking at every pair whose blocks changed).
 // Then every movable site moves to the centroid of its samples.
 //
 // Restricted (thesis 4.5; fixedCount > 0 and/or a disallowed region D): the tessellation is
