@@ -27,6 +27,9 @@ namespace {
 // Bumped whenever the way a set is built changes (start points, optimiser options), so a
 // cached file is never taken for a set built differently.
 constexpr int kFilmPointSetVersion = 1;
+// CCVT only: 2 since its default exchange order became the parallel Regions schedule for
+// sets of about 1000 points and more (issue 16; other points for the same seed).
+constexpr int kFilmCcvtVersion = 2;
 
 // CCVT's discrete resolution: samples per site, fewer for large sets (memory ~ n * s).
 int CcvtSamplesPerSite(size_t n) {
@@ -51,7 +54,8 @@ std::string CachedFilmPointSet(const std::string& cacheDir, const std::string& m
     const std::string dir = FilmPointCacheDirectory(cacheDir);
     std::string key = "film-" + method + "-n" + std::to_string(n) + "-s" + std::to_string(seed) +
                       "-v" + std::to_string(kFilmPointSetVersion);
-    if (method == "ccvt") key += "-m" + std::to_string(CcvtSamplesPerSite(n));
+    if (method == "ccvt")
+        key += "-m" + std::to_string(CcvtSamplesPerSite(n)) + "-c" + std::to_string(kFilmCcvtVersion);
     const std::string path = dir + "/" + key + ".txt";
     static std::mutex mutex;  // one build at a time (samplers made in parallel share it)
     std::lock_guard<std::mutex> lock(mutex);
