@@ -935,19 +935,6 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             }
             return any;
         };
-        // The next pair's blocks are fetched while this one is exchanged (a pair's second
-        // block is rarely in cache; no effect on the results).
-        auto prefetchPair = [&](size_t e) {
-#if defined(__SSE2__)
-            if (!dirtyI[e] && !dirtyJ[e]) return;
-            for (int s : {edges[e].first, edges[e].second}) {
-                const char* b = reinterpret_cast<const char*>(&blocks[size_t(s) * c]);
-                for (size_t off = 0; off < c * sizeof(Sample); off += 64) _mm_prefetch(b + off, _MM_HINT_T0);
-            }
-#else
-            (void)e;
-#endif
-        };
         long long swaps = 0;
         for (int sweep = 0; sweep < options.maxSweeps; ++sweep) {
             swapped.assign(edges.size(), 0);
@@ -957,11 +944,8 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 // order per pair of blocks whatever the thread count.
                 const size_t perColour = size_t(schedule.k) * size_t(schedule.k);
                 auto runSlots = [&](size_t s0, size_t s1, Scratch& sc) {
-                    size_t end = schedule.start[s1];
-                    for (size_t e = schedule.start[s0]; e < end; ++e) {
-                        if (e + 1 < end) prefetchPair(schedule.order[e + 1]);
+                    for (size_t e = schedule.start[s0]; e < schedule.start[s1]; ++e)
                         swapped[schedule.order[e]] = exchangePair(schedule.order[e], sc);
-                    }
                 };
                 for (size_t colour = 0; colour < 9; ++colour)
                     tbb::parallel_for(tbb::blocked_range<size_t>(colour * perColour, (colour + 1) * perColour, 1),
@@ -971,10 +955,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 runSlots(9 * perColour, 9 * perColour + 1, scratch.local());
             } else {  // sorted edge order, one after the other (site by site)
                 Scratch& sc = scratch.local();
-                for (size_t e = 0; e < edges.size(); ++e) {
-                    if (e + 1 < edges.size()) prefetchPair(e + 1);
-                    swapped[e] = exchangePair(e, sc);
-                }
+                for (size_t e = 0; e < edges.size(); ++e) swapped[e] = exchangePair(e, sc);
             }
             long long sweepSwaps = 0;
             for (char w : swapped) sweepSwaps += w;
