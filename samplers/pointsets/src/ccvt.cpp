@@ -425,12 +425,15 @@ __attribute__((target("avx2"))) void RedrawBlockAvx2(Sample* __restrict b, size_
     if (k < c) RedrawBlock(b + k, c - k, fx, fy, state, cols, rows);
 }
 
-const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
 #endif
 
 void Redraw(Sample* b, size_t c, float fx, float fy, uint64_t state, double cols, double rows) {
 #if defined(__x86_64__) && defined(__GNUC__)
-    if (kHaveAvx2) return RedrawBlockAvx2(b, c, fx, fy, state, cols, rows);
+    static const bool haveAvx2 = [] {
+        __builtin_cpu_init();  // may run before the constructors that would initialise it
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
+    if (haveAvx2) return RedrawBlockAvx2(b, c, fx, fy, state, cols, rows);
 #endif
     RedrawBlock(b, c, fx, fy, state, cols, rows);
 }
