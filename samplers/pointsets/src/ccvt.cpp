@@ -15,9 +15,14 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 
 #include "periodic_delaunay.h"
 #include "tessera/pointsets/generators.h"
@@ -67,8 +72,17 @@ void AssignBlocks(const std::vector<Point2d>& sites, std::vector<int>& siteIdx, 
     Point2d midHi = hi, midLo = lo;
     if (axis) midHi.y = midLo.y = cut.y;
     else midHi.x = midLo.x = cut.x;
-    AssignBlocks(sites, siteIdx, s0, s0 + best, samples, p0, c, 1 - axis, lo, midHi, out);
-    AssignBlocks(sites, siteIdx, s0 + best, s1, samples, p0 + best * c, c, 1 - axis, midLo, hi, out);
+    // The halves touch disjoint ranges (and sites): large ones in parallel, same result.
+    auto left = [&] { AssignBlocks(sites, siteIdx, s0, s0 + best, samples, p0, c, 1 - axis, lo, midHi, out); };
+    auto right = [&] {
+        AssignBlocks(sites, siteIdx, s0 + best, s1, samples, p0 + best * c, c, 1 - axis, midLo, hi, out);
+    };
+    if (count * c >= (size_t(1) << 16)) {
+        tbb::parallel_invoke(left, right);
+    } else {
+        left();
+        right();
+    }
 }
 
 // nearbyint(d) for |d| < 2.5 under the default rounding (ties to even: +-0.5 -> 0, +-1.5 ->
@@ -122,6 +136,40 @@ float ProjectBlock(const Sample* __restrict b, size_t c, float ux, float uy, flo
     return m;
 }
 
+// One sample's key, the same operations as ProjectBlock's.
+inline float KeyOf(Sample p, float ux, float uy, float off) {
+#if defined(__SSE2__)
+    __m128 k = _mm_sub_ss(_mm_add_ss(_mm_mul_ss(_mm_set_ss(p.x), _mm_set_ss(ux)),
+                                     _mm_mul_ss(_mm_set_ss(p.y), _mm_set_ss(uy))),
+                          _mm_set_ss(off));
+    return _mm_cvtss_f32(k);
+#else
+    return p.x * ux + p.y * uy - off;
+#endif
+}
+
+// The largest (Max) or smallest value of v[0, n), n >= 1.
+template <bool Max>
+float Extreme(const float* v, size_t n) {
+    size_t k = 0;
+    float m = v[0];
+#if defined(__SSE2__)
+    if (n >= 8) {
+        __m128 a = _mm_loadu_ps(v), b = _mm_loadu_ps(v + 4);
+        for (k = 8; k + 8 <= n; k += 8) {
+            a = Max ? _mm_max_ps(a, _mm_loadu_ps(v + k)) : _mm_min_ps(a, _mm_loadu_ps(v + k));
+            b = Max ? _mm_max_ps(b, _mm_loadu_ps(v + k + 4)) : _mm_min_ps(b, _mm_loadu_ps(v + k + 4));
+        }
+        float lanes[8];
+        _mm_storeu_ps(lanes, a);
+        _mm_storeu_ps(lanes + 4, b);
+        for (float l : lanes) m = Max ? std::max(m, l) : std::min(m, l);
+    }
+#endif
+    for (; k < n; ++k) m = Max ? std::max(m, v[k]) : std::min(m, v[k]);
+    return m;
+}
+
 // Position of the first largest (Max) or smallest value of v[0, n), n >= 1.
 template <bool Max>
 size_t FirstExtreme(const float* v, size_t n) {
@@ -171,29 +219,223 @@ size_t CollectBeyond(const float* key, size_t c, float t, uint32_t* idx) {
     return n;
 }
 
-// Greedy edge colouring: each edge (in the given order) takes the smallest colour neither of
-// its sites has yet. Reorders `edges` by colour (stable) and returns where each colour starts.
-void ColourEdges(size_t n, std::vector<std::pair<int, int>>* edges, std::vector<size_t>* start) {
-    std::vector<uint64_t> used(n, 0);  // bit k: the site has an edge of colour k
-    std::vector<std::vector<std::pair<int, int>>> byColour;
-    for (const auto& e : *edges) {
-        uint64_t both = used[size_t(e.first)] | used[size_t(e.second)];
-        int k = both == ~0ull ? 64 : __builtin_ctzll(~both);
-        if (k >= int(byColour.size())) byColour.resize(size_t(k) + 1);
-        byColour[size_t(k)].push_back(e);
-        if (k < 64) used[size_t(e.first)] |= 1ull << k, used[size_t(e.second)] |= 1ull << k;
-    }
-    edges->clear();
-    start->assign(1, 0);
-    for (auto& group : byColour) {
-        if (group.size() > 0 && &group - byColour.data() == 64) {
-            // Beyond 64 colours (never for Delaunay edges: degrees are small): one by one.
-            for (const auto& e : group) edges->push_back(e), start->push_back(edges->size());
-            continue;
+// The Regions schedule (CcvtSchedule): a G x G grid of regions, G = 3K. Region (cx, cy) has
+// colour (cy mod 3, cx mod 3); the K^2 regions of one colour are slots [colour K^2,
+// (colour + 1) K^2), and slot 9 K^2 holds the edges between non-adjacent regions. An edge
+// (i < j) belongs to the region of i when j's region is one of its 8 neighbours or itself.
+// `order` lists the edges slot by slot, each slot's in edge order; slot s is
+// order[start[s], start[s + 1]).
+constexpr double kSitesPerRegion = 24;
+int RegionsPerColourSide(size_t n) { return int(std::sqrt(double(n) / kSitesPerRegion) / 3); }
+
+struct RegionSchedule {
+    int k = 2;  // regions per colour along each axis (G = 3k)
+    std::vector<uint32_t> order;
+    std::vector<size_t> start;
+    std::vector<uint32_t> slotOf;  // per site: the slot of its region
+
+    void Build(const std::vector<Point2d>& sites, const std::vector<std::pair<int, int>>& edges) {
+        const int g = 3 * k;
+        const size_t perColour = size_t(k) * size_t(k), longSlot = 9 * perColour;
+        auto cell = [g](double v) { return std::min(g - 1, int(v * g)); };
+        slotOf.resize(sites.size());
+        std::vector<int> cx(sites.size()), cy(sites.size());
+        for (size_t i = 0; i < sites.size(); ++i) {
+            cx[i] = cell(sites[i].x), cy[i] = cell(sites[i].y);
+            size_t colour = size_t(cy[i] % 3) * 3 + size_t(cx[i] % 3);
+            slotOf[i] = uint32_t(colour * perColour + size_t(cy[i] / 3) * size_t(k) + size_t(cx[i] / 3));
         }
-        edges->insert(edges->end(), group.begin(), group.end());
-        start->push_back(edges->size());
+        auto adjacent = [g](int a, int b) {
+            int d = ((b - a) % g + g) % g;
+            return d <= 1 || d == g - 1;
+        };
+        std::vector<uint32_t> slot(edges.size());
+        start.assign(longSlot + 2, 0);
+        for (size_t e = 0; e < edges.size(); ++e) {
+            size_t i = size_t(edges[e].first), j = size_t(edges[e].second);
+            slot[e] = adjacent(cx[i], cx[j]) && adjacent(cy[i], cy[j]) ? slotOf[i] : uint32_t(longSlot);
+            ++start[slot[e] + 1];
+        }
+        for (size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+        order.resize(edges.size());
+        std::vector<size_t> fill(start.begin(), start.end() - 1);
+        for (size_t e = 0; e < edges.size(); ++e) order[fill[slot[e]]++] = uint32_t(e);
     }
+};
+
+// The sums of a block's x and y in double, as the plain loop (sx += b[k].x in sample order)
+// gives. That loop is one long chain of dependent additions; when every partial sum is
+// exact, which holds if c max|v| <= 2^29 min|v| over the block's coordinates (all partial
+// sums are then multiples of the smallest ulp below 2^53 of it), any order gives the same
+// (exact) sum, so four independent chains are used. Otherwise (a coordinate within about
+// 1e-6 of zero) the plain loop.
+void BlockSum(const Sample* b, size_t c, double* sx, double* sy) {
+#if defined(__SSE2__)
+    if (c >= 4) {
+        const __m128 absMask = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+        __m128 lo = _mm_set1_ps(std::numeric_limits<float>::infinity()), hi = _mm_setzero_ps();
+        __m128d s0 = _mm_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;  // (x, y) pairs
+        const float* f = &b[0].x;
+        size_t k = 0;
+        for (; k + 4 <= c; k += 4) {
+            __m128 a0 = _mm_loadu_ps(f + 2 * k), a1 = _mm_loadu_ps(f + 2 * k + 4);
+            __m128 m0 = _mm_and_ps(a0, absMask), m1 = _mm_and_ps(a1, absMask);
+            lo = _mm_min_ps(lo, _mm_min_ps(m0, m1));
+            hi = _mm_max_ps(hi, _mm_max_ps(m0, m1));
+            s0 = _mm_add_pd(s0, _mm_cvtps_pd(a0));
+            s1 = _mm_add_pd(s1, _mm_cvtps_pd(_mm_movehl_ps(a0, a0)));
+            s2 = _mm_add_pd(s2, _mm_cvtps_pd(a1));
+            s3 = _mm_add_pd(s3, _mm_cvtps_pd(_mm_movehl_ps(a1, a1)));
+        }
+        float l[4], h[4];
+        _mm_storeu_ps(l, lo);
+        _mm_storeu_ps(h, hi);
+        float minAbs = std::min(std::min(l[0], l[1]), std::min(l[2], l[3]));
+        float maxAbs = std::max(std::max(h[0], h[1]), std::max(h[2], h[3]));
+        for (size_t r = k; r < c; ++r)
+            for (float v : {b[r].x, b[r].y})
+                minAbs = std::min(minAbs, std::fabs(v)), maxAbs = std::max(maxAbs, std::fabs(v));
+        if (double(c) * double(maxAbs) <= 0x1p29 * double(minAbs)) {
+            __m128d t = _mm_add_pd(_mm_add_pd(s0, s1), _mm_add_pd(s2, s3));
+            for (; k < c; ++k) t = _mm_add_pd(t, _mm_cvtps_pd(_mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(&b[k]))));
+            double out[2];
+            _mm_storeu_pd(out, t);
+            *sx = out[0], *sy = out[1];
+            return;
+        }
+    }
+#endif
+    double x = 0, y = 0;
+    for (size_t k = 0; k < c; ++k) x += b[k].x, y += b[k].y;
+    *sx = x, *sy = y;
+}
+
+// One splitmix64 step.
+inline uint64_t SplitMix(uint64_t* state) {
+    uint64_t z = (*state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+}
+
+// Re-jitters one unrestricted block (site (fx, fy), c samples, stored in the site's frame):
+// every sample gets a fresh position in its stratum of the cols x rows jittered grid, one
+// splitmix64 step per sample from `state`. The reference is the scalar loop in
+// CapacityConstrainedOptimize (used with a region); this is the same arithmetic on (x, y)
+// pairs in SSE2 registers -- the same IEEE operations in the same precision, so the same bits.
+void RedrawBlock(Sample* __restrict b, size_t c, float fx, float fy, uint64_t state, double cols,
+                 double rows) {
+#if defined(__SSE2__)
+    const __m128d scale = _mm_set_pd(rows, cols), last = _mm_set_pd(rows - 1, cols - 1);
+    const __m128d two32 = _mm_set1_pd(0x1p-32), bias = _mm_set1_pd(2147483648.0);
+    const __m128d half = _mm_set1_pd(0.5), oneHalf = _mm_set1_pd(1.5);
+    const __m128d mHalf = _mm_set1_pd(-0.5), mOneHalf = _mm_set1_pd(-1.5), one = _mm_set1_pd(1.0);
+    const __m128i flip = _mm_set1_epi32(int(0x80000000u));
+    const __m128 onef = _mm_set1_ps(1.0f), zerof = _mm_setzero_ps();
+    const __m128 f = _mm_setr_ps(fx, fy, 0.0f, 0.0f);
+    for (size_t k = 0; k < c; ++k) {
+        Sample& p = b[k];
+        __m128 pf = _mm_loadl_pi(zerof, reinterpret_cast<const __m64*>(&p));
+        __m128d w;
+        if (p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1) {
+            w = _mm_cvtps_pd(pf);
+        } else {
+            double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+            double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+            w = _mm_set_pd(wy, wx);
+        }
+        // Truncation is floor for these non-negative products (below 2^31).
+        __m128d cell = _mm_min_pd(_mm_cvtepi32_pd(_mm_cvttpd_epi32(_mm_mul_pd(w, scale))), last);
+        uint64_t z = SplitMix(&state);
+        // The two 32-bit halves as exact doubles (unsigned via the sign flip).
+        __m128d u = _mm_add_pd(
+            _mm_cvtepi32_pd(_mm_xor_si128(_mm_cvtsi64_si128(int64_t(z)), flip)), bias);
+        __m128d nd = _mm_div_pd(_mm_add_pd(cell, _mm_mul_pd(u, two32)), scale);
+        __m128 n = _mm_cvtpd_ps(nd);
+        n = _mm_andnot_ps(_mm_cmpge_ps(n, onef), n);  // 1.0f wraps to 0
+        __m128d d = _mm_cvtps_pd(_mm_sub_ps(n, f));  // in (-1, 1)
+        // RoundSmall: +1 beyond 0.5, +1 more from 1.5, the same below zero.
+        __m128d r = _mm_sub_pd(
+            _mm_add_pd(_mm_and_pd(_mm_cmpgt_pd(d, half), one), _mm_and_pd(_mm_cmpge_pd(d, oneHalf), one)),
+            _mm_add_pd(_mm_and_pd(_mm_cmplt_pd(d, mHalf), one), _mm_and_pd(_mm_cmple_pd(d, mOneHalf), one)));
+        __m128 q = _mm_add_ps(f, _mm_cvtpd_ps(_mm_sub_pd(d, r)));
+        _mm_storel_pi(reinterpret_cast<__m64*>(&p), q);
+    }
+#else
+    for (size_t k = 0; k < c; ++k) {
+        Sample& p = b[k];
+        double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+        double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+        double cx = std::min(cols - 1, double(int64_t(wx * cols)));
+        double cy = std::min(rows - 1, double(int64_t(wy * rows)));
+        uint64_t z = SplitMix(&state);
+        float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / cols);
+        float ny = float((cy + double(z >> 32) * 0x1p-32) / rows);
+        if (nx >= 1.0f) nx = 0.0f;
+        if (ny >= 1.0f) ny = 0.0f;
+        double dx = nx - fx, dy = ny - fy;
+        p.x = fx + float(dx - RoundSmall(dx));
+        p.y = fy + float(dy - RoundSmall(dy));
+    }
+#endif
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+// RedrawBlock with AVX2 where the processor has it (chosen at run time): two samples a step
+// in 256-bit registers, the same IEEE operations lane by lane (no fused multiply-add), so
+// the same bits.
+__attribute__((target("avx2"))) void RedrawBlockAvx2(Sample* __restrict b, size_t c, float fx,
+                                                     float fy, uint64_t state, double cols,
+                                                     double rows) {
+    const __m256d scale = _mm256_set_pd(rows, cols, rows, cols);
+    const __m256d last = _mm256_set_pd(rows - 1, cols - 1, rows - 1, cols - 1);
+    const __m256d two32 = _mm256_set1_pd(0x1p-32), bias = _mm256_set1_pd(2147483648.0);
+    const __m256d half = _mm256_set1_pd(0.5), oneHalf = _mm256_set1_pd(1.5);
+    const __m256d mHalf = _mm256_set1_pd(-0.5), mOneHalf = _mm256_set1_pd(-1.5), one = _mm256_set1_pd(1.0);
+    const __m128i flip = _mm_set1_epi32(int(0x80000000u));
+    const __m128 onef = _mm_set1_ps(1.0f), zero = _mm_setzero_ps(), unit = _mm_set1_ps(1.0f);
+    const __m128 f = _mm_setr_ps(fx, fy, fx, fy);
+    size_t k = 0;
+    for (; k + 2 <= c; k += 2) {
+        float* p = &b[k].x;
+        __m128 pf = _mm_loadu_ps(p);
+        __m256d w;
+        if (_mm_movemask_ps(_mm_or_ps(_mm_cmplt_ps(pf, zero), _mm_cmpge_ps(pf, unit))) == 0) {
+            w = _mm256_cvtps_pd(pf);
+        } else {
+            double v[4];
+            for (int q = 0; q < 4; ++q) v[q] = p[q] >= 0 && p[q] < 1 ? p[q] : p[q] - std::floor(p[q]);
+            w = _mm256_loadu_pd(v);
+        }
+        __m256d cell = _mm256_min_pd(_mm256_cvtepi32_pd(_mm256_cvttpd_epi32(_mm256_mul_pd(w, scale))), last);
+        uint64_t z0 = SplitMix(&state), z1 = SplitMix(&state);
+        __m256d u = _mm256_add_pd(
+            _mm256_cvtepi32_pd(_mm_xor_si128(_mm_set_epi64x(int64_t(z1), int64_t(z0)), flip)), bias);
+        __m256d nd = _mm256_div_pd(_mm256_add_pd(cell, _mm256_mul_pd(u, two32)), scale);
+        __m128 n = _mm256_cvtpd_ps(nd);
+        n = _mm_andnot_ps(_mm_cmpge_ps(n, onef), n);
+        __m256d d = _mm256_cvtps_pd(_mm_sub_ps(n, f));
+        __m256d r = _mm256_sub_pd(
+            _mm256_add_pd(_mm256_and_pd(_mm256_cmp_pd(d, half, _CMP_GT_OQ), one),
+                          _mm256_and_pd(_mm256_cmp_pd(d, oneHalf, _CMP_GE_OQ), one)),
+            _mm256_add_pd(_mm256_and_pd(_mm256_cmp_pd(d, mHalf, _CMP_LT_OQ), one),
+                          _mm256_and_pd(_mm256_cmp_pd(d, mOneHalf, _CMP_LE_OQ), one)));
+        _mm_storeu_ps(p, _mm_add_ps(f, _mm256_cvtpd_ps(_mm256_sub_pd(d, r))));
+    }
+    if (k < c) RedrawBlock(b + k, c - k, fx, fy, state, cols, rows);
+}
+
+#endif
+
+void Redraw(Sample* b, size_t c, float fx, float fy, uint64_t state, double cols, double rows) {
+#if defined(__x86_64__) && defined(__GNUC__)
+    static const bool haveAvx2 = [] {
+        __builtin_cpu_init();  // may run before the constructors that would initialise it
+        return __builtin_cpu_supports("avx2") != 0;
+    }();
+    if (haveAvx2) return RedrawBlockAvx2(b, c, fx, fy, state, cols, rows);
+#endif
+    RedrawBlock(b, c, fx, fy, state, cols, rows);
 }
 
 // Restricted runs: the samples of the area the points represent. Jittered samples outside D
@@ -373,12 +615,14 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     };
     // Every block is stored unwrapped in its site's frame (within 1/2 of the site), so the
     // swap keys need no wrapping; moving between frames adds an integer vector (exact).
-    for (size_t i = 0; i < n; ++i)
-        for (size_t k = 0; k < c; ++k) {
-            Sample& p = blocks[i * c + k];
-            p.x = float(sites[i].x + detail::TorusDelta(p.x - sites[i].x));
-            p.y = float(sites[i].y + detail::TorusDelta(p.y - sites[i].y));
-        }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
+        for (size_t i = range.begin(); i < range.end(); ++i)
+            for (size_t k = 0; k < c; ++k) {
+                Sample& p = blocks[i * c + k];
+                p.x = float(sites[i].x + detail::TorusDelta(p.x - sites[i].x));
+                p.y = float(sites[i].y + detail::TorusDelta(p.y - sites[i].y));
+            }
+    });
 
     double dmax = MaxMindist(n);
     double restrictedDmax = RestrictedMaxMindist(sites, fixedCount, region);
@@ -455,61 +699,74 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         std::vector<float> keyI, keyJ, scanI, scanJ;
         std::vector<uint32_t> idxI, idxJ;
         std::vector<uint64_t> candI, candJ;
+        std::vector<uint32_t> movedI, movedJ;  // positions exchanged by the last pair
         explicit Scratch(size_t c)
-            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(c), candJ(c) {}
+            : keyI(c), keyJ(c), scanI(c), scanJ(c), idxI(c), idxJ(c), candI(2 * c), candJ(2 * c),
+              movedI(c), movedJ(c) {}
     };
     tbb::enumerable_thread_specific<Scratch> scratch([c] { return Scratch(c); });
-    std::vector<uint32_t> version(n, 1);
-    std::vector<size_t> colourStart;  // edges grouped into matchings (no shared site)
+    const bool regions = options.schedule == CcvtSchedule::Regions ||
+                         (options.schedule == CcvtSchedule::Auto && RegionsPerColourSide(n) >= 2);
+    RegionSchedule schedule;
+    schedule.k = std::max(2, RegionsPerColourSide(n));
     std::vector<char> swapped;
     std::vector<double> moves;
     std::vector<std::pair<int, int>> edges;
-    std::vector<std::pair<uint32_t, uint32_t>> checked;
+    // Per edge (i < j), in i's frame: u = s_j - s_i, key(p) = p.x ux + p.y uy - off (off
+    // for samples of i, offJ for samples of j, which are stored in j's frame, k apart).
+    struct EdgeFrame {
+        float ux, uy, off, offJ, kx, ky;
+    };
+    std::vector<EdgeFrame> frames;
+    // Which pairs need a look (exact, so the same exchanges as visiting every pair whose
+    // blocks changed): after a pair is looked at, all keys of i are <= theta <= all keys
+    // of j. Exchanges elsewhere only take samples away from i or j (harmless) and bring
+    // others in: a sample entering i with a key above gainI, or j below gainJ (theta with a
+    // small margin for rounding), marks the pair dirty on that side. Each side is written
+    // only by pairs sharing that site, so regions in parallel never write the same flag.
+    std::vector<float> gainI, gainJ;
+    std::vector<char> dirtyI, dirtyJ;
+    std::vector<uint32_t> incidentStart, incident;  // per site: its edges, in edge order
     std::vector<int> idx;
     std::vector<Point2d> pos;
     detail::PeriodicDelaunay dt;
+    // Fresh jitter inside every sample's stratum before iteration `iter` (> 0): the
+    // assignment stays almost valid (the swaps repair the boundaries), but the sites no
+    // longer stall in the gaps of one fixed discrete sample set. One splitmix64 step per
+    // sample in site order: site i starts at step i c, so the sites are redrawn in parallel
+    // with the same numbers as one after the other.
+    auto redraw = [&](size_t i, int iter) {
+        uint64_t state0 = options.seed * 0x9e3779b97f4a7c15ull + uint64_t(iter) * 0xbf58476d1ce4e5b9ull;
+        uint64_t state = state0 + uint64_t(i) * uint64_t(c) * 0x9e3779b97f4a7c15ull;
+        float fx = float(sites[i].x), fy = float(sites[i].y);
+        if (!region) {
+            Redraw(&blocks[i * c], c, fx, fy, state, double(jitterCols), double(jitterRows));
+            return;
+        }
+        for (size_t k = 0; k < c; ++k) {
+            Sample& p = blocks[i * c + k];
+            // Most samples lie in [0, 1) (the frames keep them near their site): no
+            // floor call for those.
+            double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
+            double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
+            // Truncation is floor for these non-negative products.
+            double cx = std::min(double(jitterCols - 1), double(int64_t(wx * double(jitterCols))));
+            double cy = std::min(double(jitterRows - 1), double(int64_t(wy * double(jitterRows))));
+            // splitmix64: one 64-bit value gives both 32-bit offsets.
+            uint64_t z = SplitMix(&state);
+            float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / jitterCols);
+            float ny = float((cy + double(z >> 32) * 0x1p-32) / jitterRows);
+            if (nx >= 1.0f) nx = 0.0f;
+            if (ny >= 1.0f) ny = 0.0f;
+            // Restricted: a sample in D stays where it is, and none is redrawn into D.
+            if (inD(wx, wy) || inD(nx, ny)) continue;
+            double dx = nx - fx, dy = ny - fy;  // in (-1, 1)
+            p.x = fx + float(dx - RoundSmall(dx));
+            p.y = fy + float(dy - RoundSmall(dy));
+        }
+    };
     int it = 0;
     for (; it < options.maxIterations; ++it) {
-        if (options.rejitter && it > 0) {
-            // Fresh jitter inside every sample's stratum: the assignment stays almost valid
-            // (the swaps repair the boundaries), but the sites no longer stall in the gaps of
-            // one fixed discrete sample set.
-            uint64_t state0 = options.seed * 0x9e3779b97f4a7c15ull + uint64_t(it) * 0xbf58476d1ce4e5b9ull;
-            // One splitmix64 step per sample in site order: site i starts at step i c, so the
-            // sites are redrawn in parallel with the same numbers as one after the other.
-            tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
-            for (size_t i = range.begin(); i < range.end(); ++i) {
-                uint64_t state = state0 + uint64_t(i) * uint64_t(c) * 0x9e3779b97f4a7c15ull;
-                float fx = float(sites[i].x), fy = float(sites[i].y);
-                for (size_t k = 0; k < c; ++k) {
-                    Sample& p = blocks[i * c + k];
-                    // Most samples lie in [0, 1) (the frames keep them near their site): no
-                    // floor call for those.
-                    double wx = p.x >= 0 && p.x < 1 ? p.x : p.x - std::floor(p.x);
-                    double wy = p.y >= 0 && p.y < 1 ? p.y : p.y - std::floor(p.y);
-                    // Truncation is floor for these non-negative products.
-                    double cx = std::min(double(jitterCols - 1),
-                                         double(int64_t(wx * double(jitterCols))));
-                    double cy = std::min(double(jitterRows - 1),
-                                         double(int64_t(wy * double(jitterRows))));
-                    // splitmix64: one 64-bit value gives both 32-bit offsets.
-                    uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-                    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-                    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-                    z ^= z >> 31;
-                    float nx = float((cx + double(uint32_t(z)) * 0x1p-32) / jitterCols);
-                    float ny = float((cy + double(z >> 32) * 0x1p-32) / jitterRows);
-                    if (nx >= 1.0f) nx = 0.0f;
-                    if (ny >= 1.0f) ny = 0.0f;
-                    // Restricted: a sample in D stays where it is, and none is redrawn into D.
-                    if (region && (inD(wx, wy) || inD(nx, ny))) continue;
-                    double dx = nx - fx, dy = ny - fy;  // in (-1, 1)
-                    p.x = fx + float(dx - RoundSmall(dx));
-                    p.y = fy + float(dy - RoundSmall(dy));
-                }
-            }
-            });
-        }
         // Neighbouring sites: the Delaunay edges.
         if (!dt.Build(sites, error)) return false;
         edges.clear();
@@ -520,25 +777,70 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         }
         std::sort(edges.begin(), edges.end());
         edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-        if (options.parallelExchanges) ColourEdges(n, &edges, &colourStart);
-        checked.assign(edges.size(), {0, 0});
-        // Exchanges of one pair touch only its two blocks: the edges are grouped into
-        // matchings (greedy edge colouring in edge order), processed one after the other, the
-        // pairs of a matching in parallel. The schedule does not depend on the thread count.
-        auto exchangePair = [&](size_t e, Scratch& sc) -> bool {
+        if (regions) schedule.Build(sites, edges);
+        frames.resize(edges.size());
+        incidentStart.assign(n + 1, 0);
+        for (size_t e = 0; e < edges.size(); ++e) {
             int i = edges[e].first, j = edges[e].second;
-            if (checked[e].first == version[i] && checked[e].second == version[j]) return false;
+            Point2d si = sites[i], sj = sites[j];
+            EdgeFrame& f = frames[e];
+            f.kx = float(-RoundSmall(sj.x - si.x)), f.ky = float(-RoundSmall(sj.y - si.y));
+            f.ux = float(sj.x + f.kx - si.x), f.uy = float(sj.y + f.ky - si.y);
+            float ox = float(si.x), oy = float(si.y);
+            f.off = ox * f.ux + oy * f.uy, f.offJ = (ox - f.kx) * f.ux + (oy - f.ky) * f.uy;
+            ++incidentStart[size_t(i) + 1], ++incidentStart[size_t(j) + 1];
+        }
+        for (size_t i = 0; i < n; ++i) incidentStart[i + 1] += incidentStart[i];
+        incident.resize(2 * edges.size());
+        {
+            std::vector<uint32_t> fill(incidentStart.begin(), incidentStart.end() - 1);
+            for (size_t e = 0; e < edges.size(); ++e)
+                incident[fill[size_t(edges[e].first)]++] = uint32_t(e),
+                incident[fill[size_t(edges[e].second)]++] = uint32_t(e);
+        }
+        // Every pair is looked at in the first sweep (the blocks were re-jittered, the
+        // sites moved).
+        gainI.assign(edges.size(), 0), gainJ.assign(edges.size(), 0);
+        dirtyI.assign(edges.size(), 1), dirtyJ.assign(edges.size(), 1);
+        // Samples entered site s's block at positions `at`: mark its other pairs that they may affect.
+        auto entered = [&](int s, size_t except, const uint32_t* at, size_t count) {
+            const Sample* b = &blocks[size_t(s) * c];
+            for (size_t q = incidentStart[size_t(s)]; q < incidentStart[size_t(s) + 1]; ++q) {
+                size_t e = incident[q];
+                if (e == except) continue;
+                const EdgeFrame& f = frames[e];
+                if (edges[e].first == s) {
+                    if (dirtyI[e]) continue;
+                    for (size_t k = 0; k < count; ++k)
+                        if (KeyOf(b[at[k]], f.ux, f.uy, f.off) > gainI[e]) {
+                            dirtyI[e] = 1;
+                            break;
+                        }
+                } else {
+                    if (dirtyJ[e]) continue;
+                    for (size_t k = 0; k < count; ++k)
+                        if (KeyOf(b[at[k]], f.ux, f.uy, f.offJ) < gainJ[e]) {
+                            dirtyJ[e] = 1;
+                            break;
+                        }
+                }
+            }
+        };
+        // Exchanges of one pair touch only its two blocks and the dirty flags of their sides
+        // (and its own entries of the edge arrays): pairs without a common site can run in
+        // parallel, and their results do not depend on which runs first.
+        auto exchangePair = [&](size_t e, Scratch& sc) -> bool {
+            if (!dirtyI[e] && !dirtyJ[e]) return false;
+            dirtyI[e] = dirtyJ[e] = 0;
+            int i = edges[e].first, j = edges[e].second;
             // Project the pooled samples onto the direction i -> j (in i's frame): the
             // c smallest projections go to i (the exact optimum for two sites).
-            Point2d si = sites[i], sj = sites[j];
-            float kx = float(-RoundSmall(sj.x - si.x)), ky = float(-RoundSmall(sj.y - si.y));
-            float ux = float(sj.x + kx - si.x), uy = float(sj.y + ky - si.y);
-            float ox = float(si.x), oy = float(si.y);
+            const EdgeFrame& f = frames[e];
+            const float kx = f.kx, ky = f.ky, ux = f.ux, uy = f.uy, offI = f.off, offJ = f.offJ;
             Sample* bi = &blocks[size_t(i) * c];
             Sample* bj = &blocks[size_t(j) * c];
-            // key = (p - s_i) . u, as p.x ux + p.y uy - offset.
-            float offI = ox * ux + oy * uy, offJ = (ox - kx) * ux + (oy - ky) * uy;
             bool any = false;
+            size_t moved = 0;
             float maxI = ProjectBlock<true>(bi, c, ux, uy, offI, sc.keyI.data());
             float minJ = ProjectBlock<false>(bj, c, ux, uy, offJ, sc.keyJ.data());
             if (maxI > minJ) {
@@ -555,6 +857,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                     Sample& q = bj[b];
                     Sample toI{q.x + kx, q.y + ky}, toJ{p.x - kx, p.y - ky};
                     p = toI, q = toJ;
+                    sc.movedI[moved] = a, sc.movedJ[moved] = b, ++moved;
                 };
                 // Few candidates change owner (about one in nine): the first pairs are
                 // found by vector scans of the candidates' keys (first position on ties,
@@ -576,49 +879,84 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                     sc.scanI[pa] = -inf, sc.scanJ[pb] = inf;
                 }
                 if (!done && t < tMax) {
-                    // Many exchanges (early iterations): min-heaps of the remaining
-                    // candidates packed as (key in an order-preserving integer form, index)
-                    // hand them out in the same order, O(m + t log m).
+                    // Many exchanges (early iterations): linear-time selection (Li et al.
+                    // 2010) instead of one by one. The remaining candidates are packed as
+                    // (key in an order-preserving integer form, side, index) with ties
+                    // between the sides going to i and, within a side, ordered as the one-by-
+                    // one exchange takes them (i: lowest index first from the top, j: from
+                    // the bottom); i keeps the nI smallest of the pool. Those that change
+                    // owner are paired k-th largest of i with k-th smallest of j, as taking
+                    // them one by one would: the same blocks, sample for sample.
+                    uint64_t* pool = sc.candI.data();
                     size_t hn = 0;
-                    for (size_t k = 0; k < nI; ++k)  // descending keys
+                    for (size_t k = 0; k < nI; ++k)
                         if (sc.scanI[k] != -inf)
-                            sc.candI[hn++] = uint64_t(~OrderedBits(sc.scanI[k])) << 32 | sc.idxI[k];
-                    nI = hn, hn = 0;
-                    for (size_t k = 0; k < nJ; ++k)  // ascending keys
+                            pool[hn++] = uint64_t(OrderedBits(sc.scanI[k])) << 32 |
+                                         (~sc.idxI[k] & 0x7fffffffu);
+                    size_t keepI = hn;
+                    for (size_t k = 0; k < nJ; ++k)
                         if (sc.scanJ[k] != inf)
-                            sc.candJ[hn++] = uint64_t(OrderedBits(sc.scanJ[k])) << 32 | sc.idxJ[k];
-                    nJ = hn;
-                    uint64_t* hI = sc.candI.data();
-                    uint64_t* hJ = sc.candJ.data();
-                    std::greater<uint64_t> later;
-                    std::make_heap(hI, hI + nI, later);
-                    std::make_heap(hJ, hJ + nJ, later);
-                    while (nI > 0 && nJ > 0) {
-                        uint32_t a = uint32_t(hI[0]), b = uint32_t(hJ[0]);
-                        if (!(sc.keyI[a] > sc.keyJ[b])) break;
-                        exchange(a, b);
-                        std::pop_heap(hI, hI + nI--, later);
-                        std::pop_heap(hJ, hJ + nJ--, later);
+                            pool[hn++] = uint64_t(OrderedBits(sc.scanJ[k])) << 32 | 0x80000000u | sc.idxJ[k];
+                    if (keepI > 0 && keepI < hn) {
+                        std::nth_element(pool, pool + keepI, pool + hn);
+                        uint64_t* outI = sc.candJ.data();  // i's candidates that go to j
+                        size_t nOut = 0;
+                        for (size_t k = keepI; k < hn; ++k)
+                            if (!(pool[k] & 0x80000000u)) outI[nOut++] = pool[k];
+                        uint64_t* inI = outI + nOut;  // j's candidates that go to i
+                        size_t nIn = 0;
+                        for (size_t k = 0; k < keepI; ++k)
+                            if (pool[k] & 0x80000000u) inI[nIn++] = pool[k];
+                        std::sort(outI, outI + nOut, std::greater<uint64_t>());
+                        std::sort(inI, inI + nIn);
+                        for (size_t k = 0; k < nOut; ++k)
+                            exchange(~uint32_t(outI[k]) & 0x7fffffffu, uint32_t(inI[k]) & 0x7fffffffu);
                     }
                 }
-                ++version[i], ++version[j];
                 any = true;
+                // The keys of the samples that came in, as the next look would compute them.
+                for (size_t k = 0; k < moved; ++k) {
+                    sc.keyI[sc.movedI[k]] = KeyOf(bi[sc.movedI[k]], ux, uy, offI);
+                    sc.keyJ[sc.movedJ[k]] = KeyOf(bj[sc.movedJ[k]], ux, uy, offJ);
+                }
+                maxI = Extreme<true>(sc.keyI.data(), c);
+                minJ = Extreme<false>(sc.keyJ.data(), c);
+                entered(i, e, sc.movedI.data(), moved);
+                entered(j, e, sc.movedJ.data(), moved);
             }
-            checked[e] = {version[i], version[j]};
+            if (maxI <= minJ) {
+                // Any theta in [maxI, minJ]; the margin covers rounding differences between
+                // KeyOf and ProjectBlock (none in a default build).
+                float theta = std::min(minJ, std::max(maxI, 0.5f * maxI + 0.5f * minJ));
+                float margin = 1e-4f * (ux * ux + uy * uy);
+                gainI[e] = theta - margin, gainJ[e] = theta + margin;
+            } else {
+                // Still a violation (moving between frames rounds): as before, looked at
+                // again once either block changes.
+                gainI[e] = -std::numeric_limits<float>::infinity();
+                gainJ[e] = std::numeric_limits<float>::infinity();
+            }
             return any;
         };
         long long swaps = 0;
         for (int sweep = 0; sweep < options.maxSweeps; ++sweep) {
             swapped.assign(edges.size(), 0);
-            if (options.parallelExchanges) {
-                for (size_t col = 0; col + 1 < colourStart.size(); ++col)
-                    tbb::parallel_for(tbb::blocked_range<size_t>(colourStart[col], colourStart[col + 1], 16),
+            if (regions) {
+                // The regions of one colour in parallel, the colours one after the other;
+                // then the edges between non-adjacent regions. The same exchanges in the same
+                // order per pair of blocks whatever the thread count.
+                const size_t perColour = size_t(schedule.k) * size_t(schedule.k);
+                auto runSlots = [&](size_t s0, size_t s1, Scratch& sc) {
+                    for (size_t e = schedule.start[s0]; e < schedule.start[s1]; ++e)
+                        swapped[schedule.order[e]] = exchangePair(schedule.order[e], sc);
+                };
+                for (size_t colour = 0; colour < 9; ++colour)
+                    tbb::parallel_for(tbb::blocked_range<size_t>(colour * perColour, (colour + 1) * perColour, 1),
                                       [&](const tbb::blocked_range<size_t>& range) {
-                                          Scratch& sc = scratch.local();
-                                          for (size_t e = range.begin(); e < range.end(); ++e)
-                                              swapped[e] = exchangePair(e, sc);
+                                          runSlots(range.begin(), range.end(), scratch.local());
                                       });
-            } else {  // sorted edge order, one after the other (site by site: cache friendly)
+                runSlots(9 * perColour, 9 * perColour + 1, scratch.local());
+            } else {  // sorted edge order, one after the other (site by site)
                 Scratch& sc = scratch.local();
                 for (size_t e = 0; e < edges.size(); ++e) swapped[e] = exchangePair(e, sc);
             }
@@ -627,15 +965,21 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             swaps += sweepSwaps;
             if (sweepSwaps == 0) break;
         }
-        // Move the movable sites to their centroids.
+        // Move the movable sites to their centroids, and re-jitter every block for the next
+        // iteration while it is in cache (it depends only on the block and its site).
         // Each site reads only its own block: in parallel, the largest move reduced after.
         moves.assign(n, 0.0);
-        tbb::parallel_for(tbb::blocked_range<size_t>(fixedCount, n, 64), [&](const tbb::blocked_range<size_t>& range) {
+        const bool redrawNext = options.rejitter && it + 1 < options.maxIterations;
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& range) {
         for (size_t i = range.begin(); i < range.end(); ++i) {
+            if (i < fixedCount) {
+                if (redrawNext) redraw(i, it + 1);
+                continue;
+            }
             Sample* b = &blocks[i * c];
-            double sx = 0, sy = 0;
+            double sx, sy;
             Point2d si = sites[i];
-            for (size_t k = 0; k < c; ++k) sx += b[k].x, sy += b[k].y;
+            BlockSum(b, c, &sx, &sy);
             Point2d z{sx / double(c), sy / double(c)};
             // Over-relaxation: step past the centroid (1 = plain Lloyd-like step).
             Point2d relaxed{si.x + options.relaxation * (z.x - si.x),
@@ -655,9 +999,9 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             if (shiftX != 0 || shiftY != 0)  // the site wrapped: move its frame along
                 for (size_t k = 0; k < c; ++k) b[k].x += shiftX, b[k].y += shiftY;
             double move = std::sqrt(detail::TorusDistance2(w, si)) / dmax;
-            if (move > 0) ++version[i];
             moves[i] = move;
             sites[i] = w;
+            if (redrawNext) redraw(i, it + 1);
         }
         });
         double maxMove = 0;
