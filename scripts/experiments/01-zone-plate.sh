@@ -51,15 +51,23 @@ for s in ${samplers//,/ }; do
     echo "zone plate: $s $spp spp done" >&2
   done
 done
-mv "$csv.tmp" "$csv"
-last="${SPP##*,}"
-cat > "$runs/sweep.txt" <<EOT
+# The film-wide samplers ran at fewer spp: they get a sweep of their own (with sobol beside
+# them), out/experiments/zoneplate/film-wide/, since a merge needs every (sampler, spp, seed).
+film="" tiled="" filmspp=""
+for s in ${samplers//,/ }; do
+  case "$s" in fpo|ccvt) film+="${film:+,}$s" ;; *) tiled+="${tiled:+,}$s" ;; esac
+done
+for spp in ${SPP//,/ }; do (( w * h * spp <= ${FILM_MAX_POINTS:-65536} )) && filmspp+="${filmspp:+,}$spp"; done
+awk -F, 'NR == 1 || ($1 != "fpo" && $1 != "ccvt")' "$csv.tmp" > "$csv"
+write_sweep() {  # DIR SAMPLERS SPP
+  local last="${3##*,}" first="${3%%,*}"
+  cat > "$1/sweep.txt" <<EOT
 # made by scripts/experiments/01-zone-plate.sh (tessera zoneplate + tessera mse)
 scene: zone plate z' omega_max 4*sqrt(2) lambda_max sqrt(2)
 scene_name: zone plate
 reference: $ref (Gauss-Legendre quadrature of z' against the Lanczos filter)
-samplers: $samplers
-spp: $SPP
+samplers: $2
+spp: $3
 seeds: $SEEDS
 seed_base: 0
 render: tessera zoneplate --res $RES --filter lanczos
@@ -68,8 +76,23 @@ metric: MSE and relMSE over R,G,B, relMSE epsilon 0.01
 noise_floor_mse: 0
 noise_floor_relmse: 0
 noise_floor_from: none (analytic reference)
-report_spp: 4,$last
+report_spp: $([[ $first == "$last" ]] && echo "$last" || echo "$first,$last")
 shard: 1/1
 EOT
+}
+write_sweep "$runs" "$tiled" "$SPP"
 "$TESSERA" msecurve merge "$runs" -o "$dir"
 column -t -s, "$dir/summary.csv" | cut -c1-140
+if [[ -n "$film" && -n "$filmspp" ]] && available_samplers sobol >/dev/null; then
+  fruns="$dir/film-wide/runs"
+  mkdir -p "$fruns/crops"
+  awk -F, -v spp=",$filmspp," 'NR == 1 || (($1 == "fpo" || $1 == "ccvt" || $1 == "sobol") && index(spp, "," $2 ","))' \
+    "$csv.tmp" > "$fruns/curves.csv"
+  cp "$runs/crops/reference.png" "$fruns/crops/"
+  for s in ${film//,/ } sobol; do cp "$runs/crops/$s-"*.png "$fruns/crops/" 2>/dev/null || true; done
+  write_sweep "$fruns" "$film,sobol" "$filmspp"
+  "$TESSERA" msecurve merge "$fruns" -o "$dir/film-wide"
+  echo "zone plate (film-wide $film, spp $filmspp): $dir/film-wide/report.html"
+  column -t -s, "$dir/film-wide/summary.csv" | cut -c1-140
+fi
+rm -f "$csv.tmp"
