@@ -8,13 +8,14 @@
 #   scripts/calibrate-regression.sh [SETS] [SAMPLER...]      (default: 200, every sampler)
 #
 # Environment: NICE (default 10), POWER_EVERY=k (power variants on every k-th set, default 4), OUT=dir (default
-# out/calibration). Lines are appended to OUT/<sampler>.txt, so an interrupted run resumes
+# tests/renderer/calibration, committed: the record of every run so far). Lines are appended
+# to OUT/<sampler>.txt, so an interrupted run -- or the next session -- resumes
 # where it stopped; the summary is recomputed from everything collected so far.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sets=${1:-200}
 shift || true
-out=${OUT:-out/calibration}
+out=${OUT:-tests/renderer/calibration}
 mkdir -p "$out"
 test_bin=build/tests/renderer/renderer_test
 samplers_bin=build/tests/samplers/samplers_test

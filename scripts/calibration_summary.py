@@ -129,4 +129,4 @@ def main(folder):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "out/calibration")
+    main(sys.argv[1] if len(sys.argv) > 1 else "tests/renderer/calibration")
