@@ -120,6 +120,25 @@ std::shared_ptr<const TileTable> LoadTileTable(const std::string& path, std::str
     return table;
 }
 
+// The tables of a `tileset=A.tset+B.tset+...` list, in order; empty with *error if one fails.
+static std::vector<std::shared_ptr<const TileTable>> LoadTileTables(const std::string& list, std::string* error) {
+    std::vector<std::shared_ptr<const TileTable>> tables;
+    for (size_t start = 0; start <= list.size();) {
+        const size_t plus = list.find('+', start);
+        const std::string path = list.substr(start, plus == std::string::npos ? plus : plus - start);
+        if (path.empty()) {
+            *error = "'" + list + "': an empty file name in the tile-set list (A.tset+B.tset+...)";
+            return {};
+        }
+        auto table = LoadTileTable(path, error);
+        if (!table) return {};
+        tables.push_back(std::move(table));
+        if (plus == std::string::npos) break;
+        start = plus + 1;
+    }
+    return tables;
+}
+
 // ---- FilmTiling -----------------------------------------------------------------------------
 bool FilmTiling::Setup(std::shared_ptr<const TileTable> table, int spp, uint64_t seed,
                        TilingMethod method, Point2i resolution, std::string* error) {
@@ -559,16 +578,8 @@ std::unique_ptr<Sampler> CreateTiledSampler(TileSetMethod method, const SamplerO
     }
     std::shared_ptr<const TileTable> image = LoadTileTable(imagePath, error);
     if (!image) return nullptr;
-    std::vector<std::shared_ptr<const TileTable>> integration;
-    for (size_t start = 0; start <= setPath.size();) {
-        const size_t plus = setPath.find('+', start);
-        const std::string path = setPath.substr(start, plus == std::string::npos ? plus : plus - start);
-        auto table = LoadTileTable(path, error);
-        if (!table) return nullptr;
-        integration.push_back(std::move(table));
-        if (plus == std::string::npos) break;
-        start = plus + 1;
-    }
+    std::vector<std::shared_ptr<const TileTable>> integration = LoadTileTables(setPath, error);
+    if (integration.empty()) return nullptr;
     FilmTiling film;
     if (!film.Setup(image, o.samplesPerPixel, o.seed, tiling, o.resolution, error)) {
         *error = "sampler '" + name + "': " + *error;
@@ -627,16 +638,8 @@ std::unique_ptr<Sampler> CreateFilmWideSampler(TileSetMethod method, const Sampl
         *error = "sampler '" + name + "': latinize=" + rest["latinize"] + ": expected on or off";
         return nullptr;
     }
-    std::vector<std::shared_ptr<const TileTable>> integration;
-    for (size_t start = 0; start <= setPath.size();) {
-        const size_t plus = setPath.find('+', start);
-        const std::string path = setPath.substr(start, plus == std::string::npos ? plus : plus - start);
-        auto table = LoadTileTable(path, error);
-        if (!table) return nullptr;
-        integration.push_back(std::move(table));
-        if (plus == std::string::npos) break;
-        start = plus + 1;
-    }
+    std::vector<std::shared_ptr<const TileTable>> integration = LoadTileTables(setPath, error);
+    if (integration.empty()) return nullptr;
     return std::make_unique<TiledSampler>(o, name, FilmTiling(), std::move(film),
                                           std::move(integration), latinize);
 }

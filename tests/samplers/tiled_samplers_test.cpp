@@ -192,6 +192,8 @@ TEST(TiledSampler, OptionsAndBadTileSets) {
     EXPECT_EQ(CreateSampler("fpo-tiled:image=/nonexistent/x.tset", o, &error), nullptr);
     EXPECT_NE(error.find("/nonexistent/x.tset"), std::string::npos) << error;
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    EXPECT_EQ(CreateSampler("fpo-tiled:tileset=" + Shipped("fpo-c2-complete-nt16.tset") + "+", o, &error), nullptr);
+    EXPECT_NE(error.find("an empty file name"), std::string::npos) << error;
     EXPECT_EQ(CreateSampler("ccvt-tiled:colour=2", o, &error), nullptr);
     EXPECT_NE(error.find("valid: image, tileset, tiling, latinize"), std::string::npos) << error;
     // Deterministic tiling and latinize work and differ from the defaults.
