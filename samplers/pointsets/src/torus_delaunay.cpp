@@ -301,6 +301,12 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
         } while (f != f0);
     }
     if (!(best > dx2) || centre == pos_[i]) return true;  // stays: nothing to change
+    // The target in i's own hole, with the same star (the common case once the set is spread
+    // out): the star's faces are rewritten in place.
+    if (bestFace <= -2 && MoveWithinStar(i, centre, s)) {
+        *moved = true;
+        return true;
+    }
     // The hole's triangles take the first star faces' places (CommitHole).
     if (bestFace <= -2) bestFace = s.starFaces[-2 - bestFace];
     CommitHole(i, s);
@@ -320,6 +326,52 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
     int back = s.ring[0].v;
     if (!Insert(i, x, back, &coincides, -1, s)) return false;
     return stays;
+}
+
+bool TorusDelaunay::MoveWithinStar(int i, Point2d p, Scratch& s) {
+    // Removing i and inserting it at p gives back a star on the same ring exactly when p lies
+    // strictly inside the circle of every triangle of the hole (the Bowyer-Watson cavity
+    // takes the whole hole) and strictly outside that of every face across the ring (the
+    // cavity goes no further). The predicates are those Insert would evaluate, on the same
+    // doubles: the corners in the frame where p sits at p, which is i's frame unless the move
+    // crosses the torus's edge (left to Insert). Anything else: false, nothing changed.
+    const Point2d x = pos_[i];
+    if (std::lround(p.x - x.x) != 0 || std::lround(p.y - x.y) != 0) return false;
+    XY q{p.x, p.y};
+    int k = int(s.ring.size());
+    for (const Tri& T : s.tris)
+        if (InCircle(s.ring[T.c[0]], s.ring[T.c[1]], s.ring[T.c[2]], q) <= 0) return false;
+    for (int j = 0; j < k; ++j) {
+        const Corner &a = s.ring[j], &b = s.ring[j + 1 == k ? 0 : j + 1];
+        const Face& G = faces_[s.outer[j]];
+        int m = s.outerEdge[j], ka = CornerOf(G, a.v);
+        Corner w = MakeCorner(G.v[m], a.ox + G.ox[m] - G.ox[ka], a.oy + G.oy[m] - G.oy[ka]);
+        if (InCircle(b, a, w, q) > 0) return false;
+        if (Orient(a, b, q) <= 0) return false;
+    }
+    // The new faces (i, ring[j], ring[j + 1]), checked as Insert checks them.
+    Tri t[kMaxHole];
+    Corner ci{i, 0, 0, p.x, p.y};
+    pos_[i] = p;
+    for (int j = 0; j < k; ++j)
+        if (!SetCircle(ci, s.ring[j], s.ring[j + 1 == k ? 0 : j + 1], s, &t[j].r2, &t[j].rad2, &t[j].centre)) {
+            pos_[i] = x;
+            return false;
+        }
+    for (int j = 0; j < k; ++j) {
+        const Corner &a = s.ring[j], &b = s.ring[j + 1 == k ? 0 : j + 1];
+        Face& F = faces_[s.starFaces[j]];
+        F.v[0] = i, F.v[1] = a.v, F.v[2] = b.v;
+        F.ox[0] = 0, F.oy[0] = 0;
+        F.ox[1] = int8_t(a.ox), F.oy[1] = int8_t(a.oy);
+        F.ox[2] = int8_t(b.ox), F.oy[2] = int8_t(b.oy);
+        F.nb[0] = s.outer[j];
+        F.nb[1] = s.starFaces[j + 1 == k ? 0 : j + 1];
+        F.nb[2] = s.starFaces[j == 0 ? k - 1 : j - 1];
+        F.r2 = t[j].rad2, F.allowed = t[j].r2 >= 0, F.centre = t[j].centre;
+        F.stamp = 0;
+    }
+    return true;
 }
 
 bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides, int start, Scratch& s) {

@@ -126,6 +126,10 @@ class TorusDelaunay {
     bool TriangulateHole(Scratch& s);
     bool TriangulateChain(const int* chain, int m, int depth, Scratch& s);
     void CommitHole(int i, Scratch& s);
+    // LocalMove's common case: i moves to p inside its own hole and keeps its ring (the star's
+    // faces are rewritten in place, no hole commit and no insertion). false: not that case,
+    // nothing changed.
+    bool MoveWithinStar(int i, Point2d p, Scratch& s);
 
     std::vector<Point2d> pos_;
     std::vector<int> vface_;  // an incident face, -1: removed
