@@ -28,8 +28,9 @@ namespace {
 // cached file is never taken for a set built differently.
 // 2 since issue 16: FPO's flat triangulation and parallel strips, and CCVT's parallel Regions
 // exchange order for sets of about 1000 points and more (other, equally good points from the
-// same start).
-constexpr int kFilmPointSetVersion = 2;
+// same start). 3 since FPO's over-relaxed local moves (FpoOptions::overRelaxation; other
+// points of the same quality, in about a third of the iterations).
+constexpr int kFilmPointSetVersion = 3;
 
 // CCVT's discrete resolution: samples per site, fewer for large sets (memory ~ n * s).
 int CcvtSamplesPerSite(size_t n) {

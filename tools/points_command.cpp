@@ -67,6 +67,7 @@ struct MethodOptions {
     double target = 0.925;          // fpo: target deltaX (0: off)
     double minGain = 1e-9;          // fpo
     std::string variant = "hybrid";  // fpo
+    double overRelaxation = 1.5;    // fpo: local moves' over-relaxation (1: plain FPO)
     int samplesPerSite = 1024;      // ccvt
     std::string restrictedStep = "improved";  // ccvt restricted: thesis or improved
     std::string schedule = "auto";            // ccvt: auto, sorted or regions
@@ -259,6 +260,10 @@ std::vector<Point2d> Generate(const MethodOptions& o, ProgressLine* progressLine
         else throw CommandError("--variant: expected global, local or hybrid, got '" + o.variant + "'");
         fo.targetMindist = o.target;
         fo.minGain = o.minGain;
+        if (!(o.overRelaxation >= 1 && o.overRelaxation < 2))
+            throw CommandError("--over-relaxation: expected a value in [1, 2), got " +
+                               std::to_string(o.overRelaxation));
+        fo.overRelaxation = o.overRelaxation;
         if (o.iterations > 0) fo.maxIterations = o.iterations;
         fo.fixedCount = o.fixed;
         if (!region.Empty()) fo.disallowed = &region;
@@ -740,6 +745,8 @@ void AddMethodOptions(CLI::App* c, MethodOptions* m) {
     c->add_option("--target", m->target, "fpo: stop at this relative deltaX (0: off)");
     c->add_option("--min-gain", m->minGain, "fpo: stop when mean delta_x gains less (3 in a row)");
     c->add_option("--variant", m->variant, "fpo: global, local or hybrid");
+    c->add_option("--over-relaxation", m->overRelaxation,
+                  "fpo: over-relaxation of the local moves, in [1, 2) (1: plain FPO, the points of before)");
     c->add_option("--samples-per-site", m->samplesPerSite, "ccvt: discrete resolution m/n");
     c->add_option("--restricted-step", m->restrictedStep,
                   "ccvt restricted: thesis (segment meets D) or improved (default; clearance from fixed points)");

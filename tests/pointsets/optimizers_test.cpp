@@ -388,6 +388,7 @@ TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
         o.variant = c.variant;
         o.maxIterations = 60;
         o.parallelStrips = false;  // index order, as CGAL's path
+        o.overRelaxation = 1;      // plain FPO, as CGAL's path
         FpoResult ra, rb;
         std::string e;
         ASSERT_TRUE(FarthestPointOptimize(a, o, &ra, &e)) << e;
@@ -409,6 +410,7 @@ TEST(Fpo, FlatTriangulationMatchesCgalBitForBit) {
         o.variant = v;
         o.maxIterations = 10;
         o.parallelStrips = false;
+        o.overRelaxation = 1;
         std::string e;
         ASSERT_TRUE(FarthestPointOptimize(a, o, nullptr, &e)) << e;
         o.triangulation = FpoTriangulation::Cgal;
@@ -470,6 +472,57 @@ TEST(Fpo, ParallelStripsAreTheSameForAnyThreadCount) {
     EXPECT_GE(res[0].mindist, 0.9);
     EXPECT_NEAR(res[0].avgMindist, r.avgMindist, 0.002);
     EXPECT_LE(res[0].iterations, r.iterations + 10);
+}
+
+// Over-relaxed local moves (the default, FpoOptions::overRelaxation 1.5) reach the target in
+// far fewer iterations than plain FPO from the same random points, with the thesis's quality
+// (Table 4.1: mean delta_x ~0.93, psi ~0.43, irregular); 1 is plain FPO; restricted runs are
+// plain FPO whatever the option; values outside [1, 2) are refused.
+TEST(Fpo, OverRelaxationNeedsFewerIterationsForTheSameQuality) {
+    auto start = RandomPoints(4096, 8);
+    FpoResult plain, over;
+    std::string e;
+    auto p = start, q = start;
+    FpoOptions o;
+    o.overRelaxation = 1;
+    ASSERT_TRUE(FarthestPointOptimize(p, o, &plain, &e)) << e;
+    o.overRelaxation = 1.5;
+    ASSERT_TRUE(FarthestPointOptimize(q, o, &over, &e)) << e;
+    EXPECT_NE(p, q);
+    EXPECT_GE(plain.mindist, 0.925);
+    EXPECT_GE(over.mindist, 0.925);
+    EXPECT_LT(over.iterations * 2, plain.iterations) << over.iterations << " " << plain.iterations;
+    PointSetStats sp, sq;
+    ASSERT_TRUE(ComputeStats(p, &sp, &e)) << e;
+    ASSERT_TRUE(ComputeStats(q, &sq, &e)) << e;
+    EXPECT_GE(sq.mindist, 0.925);
+    EXPECT_GE(sq.avgMindist, 0.930);
+    EXPECT_GE(sq.avgMindist, sp.avgMindist - 0.001);
+    EXPECT_LE(sq.psi, 0.45);
+    EXPECT_NEAR(sq.psi, sp.psi, 0.02);
+
+    auto reference = RandomPoints(256, 31);
+    ASSERT_TRUE(FarthestPointOptimize(reference, FpoOptions(), nullptr, &e)) << e;
+    TileFrame t = MakeTileFrame(reference, 0.925, 32);
+    auto a = t.points, b = t.points;
+    FpoOptions r;
+    r.fixedCount = t.fixed;
+    r.disallowed = &t.region;
+    r.maxIterations = 30;
+    r.overRelaxation = 1;
+    ASSERT_TRUE(FarthestPointOptimize(a, r, nullptr, &e)) << e;
+    r.overRelaxation = 1.9;
+    ASSERT_TRUE(FarthestPointOptimize(b, r, nullptr, &e)) << e;
+    EXPECT_EQ(a, b);
+
+    for (double w : {0.5, 0.999, 2.0, std::nan("")}) {
+        auto c = RandomPoints(64, 1);
+        FpoOptions bad;
+        bad.overRelaxation = w;
+        e.clear();
+        EXPECT_FALSE(FarthestPointOptimize(c, bad, nullptr, &e)) << w;
+        EXPECT_NE(e.find("over-relaxation"), std::string::npos) << e;
+    }
 }
 
 TEST(Region, AreaOfOverlappingWrappedPolygons) {

@@ -67,6 +67,7 @@ class Optimizer {
         dt_.SetLegacyArithmetic(options_.triangulation == FpoTriangulation::CgalLegacy);
         flat_ = options_.triangulation == FpoTriangulation::Flat && dt_.Export(&faces) &&
                 flatDt_.Init(all, faces, d);
+        flatDt_.SetOverRelaxation(restricted_ ? 1.0 : options_.overRelaxation);
         FpoResult res;
         auto measure = [&](int it) {
             FpoIterationStats s;
@@ -372,6 +373,10 @@ bool FarthestPointOptimize(std::vector<Point2d>& points, const FpoOptions& optio
             if (error) *error = "movable point " + std::to_string(i) + " lies in the disallowed region";
             return false;
         }
+    }
+    if (!(options.overRelaxation >= 1 && options.overRelaxation < 2)) {
+        if (error) *error = "over-relaxation must be in [1, 2)";
+        return false;
     }
     Optimizer opt(points, options);
     return opt.Run(result, error, progress);

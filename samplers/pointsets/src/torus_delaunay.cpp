@@ -303,6 +303,24 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
     if (!(best > dx2) || centre == pos_[i]) return true;  // stays: nothing to change
     // The target in i's own hole, with the same star (the common case once the set is spread
     // out): the star's faces are rewritten in place.
+    // Over-relaxed (omega_ > 1): the point goes omega_ times as far from x as the centre,
+    // where that keeps its ring, leaves its new nearest neighbour farther than the old one and
+    // its place allowed; else to the centre.
+    if (bestFace <= -2 && omega_ != 1.0) {
+        Point2d x = pos_[i];
+        double ux = centre.x - x.x, uy = centre.y - x.y;
+        ux -= std::round(ux), uy -= std::round(uy);
+        Point2d q{x.x + omega_ * ux, x.y + omega_ * uy};
+        if (q.x >= 0 && q.x < 1 && q.y >= 0 && q.y < 1 && !(disallowed_ && disallowed_->Contains(q))) {
+            double near2 = 1e300;
+            for (const Corner& c : s.ring)
+                near2 = std::min(near2, UnwrappedDistance2(q, 0, 0, pos_[c.v], c.ox, c.oy));
+            if (near2 > dx2 && MoveWithinStar(i, q, s)) {
+                *moved = true;
+                return true;
+            }
+        }
+    }
     if (bestFace <= -2 && MoveWithinStar(i, centre, s)) {
         *moved = true;
         return true;

@@ -66,6 +66,8 @@ class TorusDelaunay {
     // Returns false where it could not proceed (nothing changed).
     bool LocalMove(int i, bool* moved) { return LocalMove(i, moved, main_); }
     bool LocalMove(int i, bool* moved, Scratch& s);
+    // Over-relaxation of LocalMove (FpoOptions::overRelaxation; 1: plain FPO).
+    void SetOverRelaxation(double omega) { omega_ = omega; }
     // Hands the faces a parallel scratch kept back to the shared pool.
     void Reclaim(Scratch& s);
     // Visit stamps: reserve `count` for parallel moves (stamp base returned).
@@ -135,6 +137,7 @@ class TorusDelaunay {
     std::vector<int> vface_;  // an incident face, -1: removed
     std::vector<Face> faces_;
     const DisallowedRegion* disallowed_ = nullptr;
+    double omega_ = 1.0;
     mutable Scratch main_;  // serial operations (its free list is the shared pool)
 };
 

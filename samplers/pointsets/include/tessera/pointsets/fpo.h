@@ -70,6 +70,18 @@ struct FpoOptions {
     // same for any thread count) where the set is large enough for 4 strips (about 3500
     // points); false: one point after the other in index order, as the CGAL paths do.
     bool parallelStrips = true;
+    // Over-relaxed local moves (successive over-relaxation, as in Gauss-Seidel): a local
+    // move on the flat triangulation whose best circle is in the point's own hole puts the
+    // point at x + w (c - x) instead of at the centre c, provided the point keeps its ring
+    // (its Delaunay neighbours), its new nearest neighbour is farther than its old one and
+    // the place is allowed; else at c, as plain FPO does. The
+    // fixed points are FPO's (w (c - x) = 0 iff c = x); from random points it needs about a
+    // third of the iterations to the target (4096 points: 38 instead of 113 on average over 6
+    // seeds, mean delta_x 0.9332 instead of 0.9326, psi 0.429 instead of 0.423; see
+    // docs/pointset-optimizers.md). 1: plain FPO (the result of before). Only unrestricted
+    // runs on the flat triangulation use it (restricted runs and the CGAL paths are plain
+    // FPO). Must be in [1, 2).
+    double overRelaxation = 1.5;
 };
 
 struct FpoIterationStats {
