@@ -79,6 +79,9 @@ class Optimizer {
             return s;
         };
         FpoIterationStats last = measure(0);
+        // Over-relaxed local moves spread the points well sooner: the hybrid switches earlier.
+        bool overRelaxed = flat_ && !restricted_ && options_.overRelaxation > 1;
+        double switchGain = overRelaxed ? options_.overRelaxedSwitchGain : options_.hybridSwitchGain;
         bool global = options_.variant != FpoVariant::Local;
         if (global) BuildHeap();
         int it = 0, stalled = 0, sinceBest = 0;
@@ -118,8 +121,7 @@ class Optimizer {
             if (restricted_ && options_.restrictedPatience > 0 &&
                 sinceBest >= options_.restrictedPatience)
                 break;
-            if (global && options_.variant == FpoVariant::Hybrid && gain < options_.hybridSwitchGain)
-                global = false;
+            if (global && options_.variant == FpoVariant::Hybrid && gain < switchGain) global = false;
         }
         for (int i = 0; i < n_; ++i) points_[i] = Position(i);
         res.iterations = it;

@@ -74,14 +74,19 @@ struct FpoOptions {
     // move on the flat triangulation whose best circle is in the point's own hole puts the
     // point at x + w (c - x) instead of at the centre c, provided the point keeps its ring
     // (its Delaunay neighbours), its new nearest neighbour is farther than its old one and
-    // the place is allowed; else at c, as plain FPO does. The
-    // fixed points are FPO's (w (c - x) = 0 iff c = x); from random points it needs about a
-    // third of the iterations to the target (4096 points: 38 instead of 113 on average over 6
-    // seeds, mean delta_x 0.9332 instead of 0.9326, psi 0.429 instead of 0.423; see
-    // docs/pointset-optimizers.md). 1: plain FPO (the result of before). Only unrestricted
-    // runs on the flat triangulation use it (restricted runs and the CGAL paths are plain
-    // FPO). Must be in [1, 2).
+    // the place is allowed; else at c, as plain FPO does. The fixed points are FPO's
+    // (w (c - x) = 0 iff c = x); from random points it needs about a third of the iterations
+    // to the target (4096 points, 6 seeds, with the hybrid's switch at 0.002: 38 instead of
+    // 113 iterations on average, mean delta_x 0.9332 instead of 0.9326, psi 0.429 instead of
+    // 0.423; see docs/pointset-optimizers.md). 1: plain FPO (with hybridSwitchGain, the
+    // points of before bit for bit). Only unrestricted runs on the flat triangulation use it
+    // (restricted runs and the CGAL paths are plain FPO). In [1, 2).
     double overRelaxation = 1.5;
+    // Hybrid with over-relaxed local moves (unrestricted, flat): the switch from global to
+    // local at this gain instead of hybridSwitchGain (the over-relaxed local moves spread the
+    // points out faster; 4096 random points: after 2 global iterations instead of ~6, 33
+    // iterations in all instead of 38, 26% less CPU, the same quality).
+    double overRelaxedSwitchGain = 0.1;
 };
 
 struct FpoIterationStats {
