@@ -17,7 +17,8 @@ using namespace tessera::pointsets;
 
 namespace {
 
-void RunFpo(benchmark::State& state, FpoVariant variant, double target, int maxIterations) {
+void RunFpo(benchmark::State& state, FpoVariant variant, double target, int maxIterations,
+            double overRelaxation = FpoOptions().overRelaxation) {
     size_t n = size_t(state.range(0));
     FpoResult result;
     uint64_t seed = 1;
@@ -29,6 +30,7 @@ void RunFpo(benchmark::State& state, FpoVariant variant, double target, int maxI
         options.variant = variant;
         options.targetMindist = target;
         options.maxIterations = maxIterations;
+        options.overRelaxation = overRelaxation;
         std::string error;
         if (!FarthestPointOptimize(points, options, &result, &error)) state.SkipWithError(error.c_str());
     }
@@ -38,14 +40,18 @@ void RunFpo(benchmark::State& state, FpoVariant variant, double target, int maxI
 }
 
 // The speed targets: 4096 random points to deltaX >= 0.925, 65536 and 262144 to >= 0.92.
+// variant 3: the hybrid as before the over-relaxation (FpoOptions::overRelaxation = 1).
 void BM_FpoToTarget(benchmark::State& s) {
-    RunFpo(s, FpoVariant(s.range(1)), s.range(0) > 8192 ? 0.92 : 0.925, 5000);
+    int v = int(s.range(1));
+    RunFpo(s, v == 3 ? FpoVariant::Hybrid : FpoVariant(v), s.range(0) > 8192 ? 0.92 : 0.925, 5000,
+           v == 3 ? 1.0 : FpoOptions().overRelaxation);
 }
 // Wall time and the CPU time of the whole process (the default's local iterations run strip
 // by strip on all threads; `taskset -c 0` gives the one-thread figures).
 BENCHMARK(BM_FpoToTarget)
-    ->ArgNames({"n", "variant"})  // variant 0 global, 1 local, 2 hybrid
-    ->Args({4096, 2})->Args({4096, 0})->Args({4096, 1})->Args({65536, 2})->Args({262144, 2})
+    ->ArgNames({"n", "variant"})  // variant 0 global, 1 local, 2 hybrid (default), 3 plain hybrid
+    ->Args({4096, 2})->Args({4096, 0})->Args({4096, 1})->Args({4096, 3})
+    ->Args({65536, 2})->Args({65536, 3})->Args({262144, 2})->Args({262144, 3})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // Quality of the default against the arithmetic and order of before issue 16
@@ -73,6 +79,33 @@ void BM_FpoQuality(benchmark::State& s) {
 BENCHMARK(BM_FpoQuality)
     ->ArgNames({"n", "legacy", "seed"})  // legacy 1: before issue 16
     ->ArgsProduct({{4096}, {1, 0}, {1, 2, 3, 4, 5}})
+    ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
+
+// Over-relaxation of the local moves (FpoOptions::overRelaxation, in tenths; 10 = plain FPO,
+// the default before) from the same random points, per seed: iterations to deltaX 0.925 and
+// the quality of the result (deltaX, mean delta_x, psi).
+void BM_FpoOverRelaxation(benchmark::State& s) {
+    FpoResult result;
+    std::vector<Point2d> points;
+    for (auto _ : s) {
+        points = RandomPoints(size_t(s.range(0)), uint64_t(s.range(2)));
+        FpoOptions o;
+        o.maxIterations = 5000;
+        o.overRelaxation = double(s.range(1)) / 10;
+        std::string error;
+        if (!FarthestPointOptimize(points, o, &result, &error)) s.SkipWithError(error.c_str());
+    }
+    PointSetStats st;
+    std::string error;
+    ComputeStats(points, &st, &error);
+    s.counters["iterations"] = result.iterations;
+    s.counters["deltaX"] = st.mindist;
+    s.counters["avgMindist"] = st.avgMindist;
+    s.counters["psi"] = st.psi;
+}
+BENCHMARK(BM_FpoOverRelaxation)
+    ->ArgNames({"n", "omega10", "seed"})
+    ->ArgsProduct({{4096}, {10, 15}, {1, 2, 3, 4, 5, 6, 7, 8}})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
 // The hybrid's switch from global to local (gain threshold in 1/10000 of dmax per
