@@ -476,8 +476,8 @@ TEST(Fpo, ParallelStripsAreTheSameForAnyThreadCount) {
 
 // Over-relaxed local moves (the default, FpoOptions::overRelaxation 1.5) reach the target in
 // far fewer iterations than plain FPO from the same random points, with the thesis's quality
-// (Table 4.1: mean delta_x ~0.93, psi ~0.43, irregular); 1 is plain FPO; restricted runs are
-// plain FPO whatever the option; values outside [1, 2) are refused.
+// (Table 4.1: mean delta_x ~0.93, psi ~0.43, irregular); 1 is plain FPO; restricted runs and
+// the local variant are plain FPO whatever the option; values outside [1, 2) are refused.
 TEST(Fpo, OverRelaxationNeedsFewerIterationsForTheSameQuality) {
     auto start = RandomPoints(4096, 8);
     FpoResult plain, over;
@@ -514,6 +514,16 @@ TEST(Fpo, OverRelaxationNeedsFewerIterationsForTheSameQuality) {
     r.overRelaxation = 1.9;
     ASSERT_TRUE(FarthestPointOptimize(b, r, nullptr, &e)) << e;
     EXPECT_EQ(a, b);
+    // The local variant stays the thesis's (only the hybrid's local phase is over-relaxed).
+    auto l1 = RandomPoints(1024, 9), l2 = l1;
+    FpoOptions lo;
+    lo.variant = FpoVariant::Local;
+    lo.maxIterations = 20;
+    lo.overRelaxation = 1;
+    ASSERT_TRUE(FarthestPointOptimize(l1, lo, nullptr, &e)) << e;
+    lo.overRelaxation = 1.5;
+    ASSERT_TRUE(FarthestPointOptimize(l2, lo, nullptr, &e)) << e;
+    EXPECT_EQ(l1, l2);
 
     for (double w : {0.5, 0.999, 2.0, std::nan("")}) {
         auto c = RandomPoints(64, 1);

@@ -67,7 +67,11 @@ class Optimizer {
         dt_.SetLegacyArithmetic(options_.triangulation == FpoTriangulation::CgalLegacy);
         flat_ = options_.triangulation == FpoTriangulation::Flat && dt_.Export(&faces) &&
                 flatDt_.Init(all, faces, d);
-        flatDt_.SetOverRelaxation(restricted_ ? 1.0 : options_.overRelaxation);
+        // Over-relaxed local moves: the hybrid's local phase of unrestricted runs only (the
+        // local variant from random points gets irregular enough to pass psi 0.45).
+        bool overRelaxed = flat_ && !restricted_ && options_.variant == FpoVariant::Hybrid &&
+                           options_.overRelaxation > 1;
+        flatDt_.SetOverRelaxation(overRelaxed ? options_.overRelaxation : 1.0);
         FpoResult res;
         auto measure = [&](int it) {
             FpoIterationStats s;
@@ -80,7 +84,6 @@ class Optimizer {
         };
         FpoIterationStats last = measure(0);
         // Over-relaxed local moves spread the points well sooner: the hybrid switches earlier.
-        bool overRelaxed = flat_ && !restricted_ && options_.overRelaxation > 1;
         double switchGain = overRelaxed ? options_.overRelaxedSwitchGain : options_.hybridSwitchGain;
         bool global = options_.variant != FpoVariant::Local;
         if (global) BuildHeap();

@@ -79,8 +79,10 @@ struct FpoOptions {
     // to the target (4096 points, 6 seeds, with the hybrid's switch at 0.002: 38 instead of
     // 113 iterations on average, mean delta_x 0.9332 instead of 0.9326, psi 0.429 instead of
     // 0.423; see docs/pointset-optimizers.md). 1: plain FPO (with hybridSwitchGain, the
-    // points of before bit for bit). Only unrestricted runs on the flat triangulation use it
-    // (restricted runs and the CGAL paths are plain FPO). In [1, 2).
+    // points of before bit for bit). Only the hybrid's local phase of unrestricted runs on
+    // the flat triangulation uses it: Global and Local are the thesis's variants as before
+    // (Local from random points, over-relaxed, came out too regular: psi 0.452 for seed 1),
+    // restricted runs and the CGAL paths are plain FPO. In [1, 2).
     double overRelaxation = 1.5;
     // Hybrid with over-relaxed local moves (unrestricted, flat): the switch from global to
     // local at this gain instead of hybridSwitchGain (the over-relaxed local moves spread the
