@@ -285,9 +285,15 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
         if (T.r2 >= 0 && (best < 0 || BetterCircle(T.r2, T.centre, best, centre)))
             best = T.r2, centre = T.centre, hint = s.ring[T.c[0]].v, bestFace = -2 - int(t);
     }
+    // Guarded moves: no face is larger than the guard's radius (none is created larger, and
+    // the strips start only when none is), so a hole circle beyond it cannot be beaten (nor
+    // tied) by the faces around the ring: their scan would change nothing.
+    bool scan = !(s.guarded && best > s.maxRadius2);
     uint64_t stamp = s.stamp++;
-    for (int f : s.starFaces) faces_[f].stamp = stamp;
+    if (scan)
+        for (int f : s.starFaces) faces_[f].stamp = stamp;
     for (const Corner& c : s.ring) {
+        if (!scan) break;
         int f0 = vface_[c.v], f = f0;
         do {
             const Face& F = faces_[f];
