@@ -97,6 +97,7 @@ class Optimizer {
         }
         while (it < options_.maxIterations) {
             if (options_.targetMindist > 0 && last.mindist >= options_.targetMindist) break;
+            if (flat_) flatDt_.RefreshRadiusBound();
             if (global || !flat_ || !options_.parallelStrips || !StripIteration())
                 for (int i = int(options_.fixedCount); i < n_; ++i) MovePoint(i, global);
             ++it;

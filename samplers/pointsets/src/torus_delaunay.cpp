@@ -62,6 +62,7 @@ bool TorusDelaunay::Init(const std::vector<Point2d>& positions,
     faces_.clear();
     main_ = Scratch();
     main_.stamp = 1;
+    bound2_ = 0;
     faces_.reserve(faces.size() + 64);
     for (const ExportedFace& e : faces) {
         Face f;
@@ -79,6 +80,7 @@ bool TorusDelaunay::Init(const std::vector<Point2d>& positions,
         f.allowed = allowedR2 >= 0;
         int id = int(faces_.size());
         faces_.push_back(f);
+        bound2_ = std::max(bound2_, f.r2);
         for (int k = 0; k < 3; ++k) vface_[f.v[k]] = id;
     }
     for (int v : vface_)
@@ -241,6 +243,7 @@ void TorusDelaunay::CommitHole(int i, Scratch& s) {
             F.v[m] = c.v, F.ox[m] = int8_t(c.ox - c0.ox), F.oy[m] = int8_t(c.oy - c0.oy);
         }
         F.r2 = T.rad2, F.allowed = T.r2 >= 0, F.centre = T.centre;
+        if (!s.guarded) bound2_ = std::max(bound2_, T.rad2);
         F.stamp = 0;
         for (int m = 0; m < 3; ++m) {
             int p = T.c[(m + 1) % 3], q = T.c[(m + 2) % 3];
@@ -285,10 +288,11 @@ bool TorusDelaunay::LocalMove(int i, bool* moved, Scratch& s) {
         if (T.r2 >= 0 && (best < 0 || BetterCircle(T.r2, T.centre, best, centre)))
             best = T.r2, centre = T.centre, hint = s.ring[T.c[0]].v, bestFace = -2 - int(t);
     }
-    // Guarded moves: no face is larger than the guard's radius (none is created larger, and
-    // the strips start only when none is), so a hole circle beyond it cannot be beaten (nor
-    // tied) by the faces around the ring: their scan would change nothing.
-    bool scan = !(s.guarded && best > s.maxRadius2);
+    // No face is larger than the bound (guarded moves: the guard's radius -- none is created
+    // larger, and the strips start only when none is; else bound2_), so a hole circle beyond
+    // it cannot be beaten (nor tied) by the faces around the ring: their scan would change
+    // nothing.
+    bool scan = !(best > (s.guarded ? s.maxRadius2 : bound2_));
     uint64_t stamp = s.stamp++;
     if (scan)
         for (int f : s.starFaces) faces_[f].stamp = stamp;
@@ -393,6 +397,7 @@ bool TorusDelaunay::MoveWithinStar(int i, Point2d p, Scratch& s) {
         F.nb[1] = s.starFaces[j + 1 == k ? 0 : j + 1];
         F.nb[2] = s.starFaces[j == 0 ? k - 1 : j - 1];
         F.r2 = t[j].rad2, F.allowed = t[j].r2 >= 0, F.centre = t[j].centre;
+        if (!s.guarded) bound2_ = std::max(bound2_, t[j].rad2);
         F.stamp = 0;
     }
     return true;
@@ -531,6 +536,7 @@ bool TorusDelaunay::Insert(int i, Point2d p, int hint, bool* coincides, int star
         N.ox[1] = int8_t(e.a.ox), N.oy[1] = int8_t(e.a.oy);
         N.ox[2] = int8_t(e.b.ox), N.oy[2] = int8_t(e.b.oy);
         N.r2 = s.tris[t].rad2, N.allowed = s.tris[t].r2 >= 0, N.centre = s.tris[t].centre;
+        if (!s.guarded) bound2_ = std::max(bound2_, s.tris[t].rad2);
         N.stamp = 0;
         N.nb[0] = e.outer;
         faces_[e.outer].nb[e.outerEdge] = ids[t];

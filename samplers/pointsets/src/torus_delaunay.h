@@ -54,6 +54,9 @@ class TorusDelaunay {
     Point2d Position(int i) const { return pos_[i]; }
     // The largest squared circumradius of any face (allowed centre or not).
     double MaxRadius2() const;
+    // An upper bound of MaxRadius2 kept by the serial operations (LocalMove skips the scan
+    // around the ring when the hole's circle exceeds it); made exact again here.
+    void RefreshRadiusBound() { bound2_ = MaxRadius2(); }
 
     // As PeriodicDelaunay's (same canonical arithmetic, same tie rule).
     void Ring(int i, std::vector<int>* index, double* nearest2) const;
@@ -138,6 +141,7 @@ class TorusDelaunay {
     std::vector<Face> faces_;
     const DisallowedRegion* disallowed_ = nullptr;
     double omega_ = 1.0;
+    double bound2_ = 0;  // >= every face's r2 outside parallel phases (RefreshRadiusBound)
     mutable Scratch main_;  // serial operations (its free list is the shared pool)
 };
 
