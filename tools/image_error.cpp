@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "tessera/imageio/image_io.h"
+#include "tessera/imageio/quiet_stderr.h"
 
 namespace tessera::tools {
 
@@ -21,6 +22,7 @@ std::vector<std::string> SplitList(const std::string& text) {
 }
 
 ErrorImage ReadErrorImage(const std::string& path, const std::vector<std::string>& wanted) {
+    imageio::QuietStderr quiet;  // libpng prints its own error lines; geterror() has them too
     std::string why;
     auto in = imageio::OpenInput(path, &why);
     if (!in) {

@@ -314,6 +314,8 @@ TEST_F(BadInput, MessagesFromFilesStayOneLine) {
                        "\\n");
     ExpectOneLineError({"render", "in/corrupt_texture.gltf", "--res", "8x8", "--spp", "1", "-o",
                         "out/x.exr"});
+    // Reading an image to measure error: libpng's own "libpng error" line must not get out.
+    ExpectOneLineError({"mse", "in/corrupt.png", "in/corrupt.png"}, "corrupt.png");
     ExpectOneLineError({"points", "stats", "in/garbage.bin"}, "garbage.bin");
     ExpectOneLineError({"points", "stats", "in/longline.txt"}, "longline.txt");
 }
