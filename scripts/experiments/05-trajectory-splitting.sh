@@ -20,7 +20,7 @@ env="$OUT/splitting/sky.exr"
 # is what the thesis splits. "Partitioned" is --split-mode partition (the splits of a camera
 # sample are one subset of the tile set's partition, A.2); "without partition" is
 # --split-mode independent.
-samplers="$(available_samplers "ccvt-tiled,fpo-tiled,sobol,zsobol,pmj02bn,cmj")"
+samplers="$(available_samplers "ccvt-tiled,fpo-tiled,dart,sobol,zsobol,pmj02bn,cmj")"
 flags=(--integrator direct --envmap "$env" --res "$RES")
 reference splitting "$SCENES/splitting.gltf" "${flags[@]}"
 for split in 1 2 4 8 16; do

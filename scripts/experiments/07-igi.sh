@@ -7,10 +7,17 @@
 source "$(dirname "$0")/common.sh"
 RES="${RES:-64x64}"
 scene="$ROOT/scenes/cornell-box/cornell_box.gltf"
-# Without the untiled fpo and ccvt: their further dimensions (the VPL origins here) are the
-# tiled samplers', only their image plane differs, and a film set per seed and spp costs minutes.
+# The thesis "used the same image sampling pattern for both experiments" (5.4, Figure 5.21) and
+# varied only the VPL distribution: --pixel-sampler independent fixes the image plane (the same
+# positions for every sampler at a seed); the sampler under test supplies the VPL origins (light,
+# position and direction of each of the 128 paths of each set)
+# and the camera sample's light and VPL-set choices. The sweeps use it; the references do not
+# (they are sampler-independent).
+# Without the untiled fpo and ccvt: with the image plane fixed they differ from fpo-periodic in
+# nothing (their further dimensions are the tiled samplers'), and a film set costs minutes.
 samplers="$(available_samplers "${ALL_SAMPLERS/,fpo,ccvt/}")"
 igi=(--integrator igi --igi-paths 128 --max-depth 5 --res "$RES")
+pixel=(--pixel-sampler "${PIXEL_SAMPLER:-independent}")
 mkdir -p "$OUT/igi-vs-igi" "$OUT/igi-vs-path"
 [[ -f "$OUT/igi-vs-igi/reference.exr" ]] ||
   nice -n 10 "$TESSERA" render "$scene" "${igi[@]}" --igi-sets 1024 --sampler independent \
@@ -20,7 +27,7 @@ for sets in ${SETS_LIST:-4 16 64}; do
   for against in igi path; do
     name="igi-vs-$against"
     nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/$name/reference.exr" \
-      --samplers "$samplers" --seeds "${SEEDS:-3}" --spp "${SPP:-1,4,16,64}" "${igi[@]}" \
+      --samplers "$samplers" --seeds "${SEEDS:-3}" --spp "${SPP:-1,4,16,64}" "${igi[@]}" "${pixel[@]}" \
       --igi-sets "$sets" -o "$OUT/$name/sets$sets"
   done
 done

@@ -1,0 +1,101 @@
+#!/usr/bin/env python3
+"""Markdown tables of msecurve results for docs/error-measurement.md.
+
+  table.py DIR [DIR...] [--ratio-spp R] [--base sobol] [--median]
+      one row per sampler, one column per spp: the mean MSE over the seeds minus the
+      reference's noise floor (summary.csv's mean_mse_minus_floor), or with --median the median
+      MSE over the seeds (from curves.csv; no floor subtracted), and the ratio to --base at
+      spp R (default: the middle spp). Several DIRs (e.g. a sweep and its film-wide/ part)
+      are joined; a sampler already listed keeps its first DIR's row.
+  table.py --splitting ROOT [--samplers a,b,c]
+      experiment 5: rows (spp x splits, mode) from ROOT/split*-*/summary.csv, one column per
+      sampler.
+"""
+import argparse
+import csv
+import os
+import re
+import statistics
+import sys
+
+
+def short(name):
+    return name.replace('fpo-tiled:image=data/tilesets/', 'fpo-tiled ').replace('.tset', '')
+
+
+def load(d, median):
+    """{(sampler, spp): value}, samplers in order of appearance."""
+    val, order = {}, []
+    if median:
+        seeds = {}
+        for r in csv.DictReader(open(os.path.join(d, 'curves.csv'))):
+            seeds.setdefault((r['sampler'], int(r['spp'])), []).append(float(r['mse']))
+            if r['sampler'] not in order:
+                order.append(r['sampler'])
+        val = {k: statistics.median(v) for k, v in seeds.items()}
+    else:
+        for r in csv.DictReader(open(os.path.join(d, 'summary.csv'))):
+            val[(r['sampler'], int(r['spp']))] = float(r['mean_mse_minus_floor'])
+            if r['sampler'] not in order:
+                order.append(r['sampler'])
+    return val, order
+
+
+def curves_table(args):
+    val, order = {}, []
+    for d in args.dirs:
+        v, o = load(d, args.median)
+        for s in o:
+            if s in order:
+                continue
+            order.append(s)
+            val.update({k: x for k, x in v.items() if k[0] == s})
+    spps = sorted({k[1] for k in val})
+    rs = args.ratio_spp if args.ratio_spp else spps[len(spps) // 2]
+    print('| sampler | ' + ' | '.join(str(s) for s in spps) + f' | ratio to {args.base} at {rs} |')
+    print('|' + '---|' * (len(spps) + 2))
+    base = val.get((args.base, rs))
+    for s in order:
+        cells = ['%.3g' % val[(s, k)] if (s, k) in val else '' for k in spps]
+        ratio = '%.2f' % (val[(s, rs)] / base) if base and (s, rs) in val else ''
+        print(f'| {short(s)} | ' + ' | '.join(cells) + f' | {ratio} |')
+
+
+def splitting_table(args):
+    rows, samplers = [], args.samplers.split(',') if args.samplers else None
+    for name in os.listdir(args.splitting):
+        m = re.fullmatch(r'split(\d+)-(\w+)', name)
+        if m and os.path.isfile(os.path.join(args.splitting, name, 'summary.csv')):
+            v, o = load(os.path.join(args.splitting, name), args.median)
+            rows.append((int(m.group(1)), m.group(2), v, o))
+    if not rows:
+        sys.exit(f'table.py: {args.splitting}: no split*-*/summary.csv')
+    rows.sort(key=lambda r: (r[0], r[1] != 'partition'))
+    samplers = samplers or rows[0][3]
+    print('| spp × splits | mode | ' + ' | '.join(samplers) + ' |')
+    print('|' + '---|' * (len(samplers) + 2))
+    for split, mode, v, _ in rows:
+        spp = {k[1] for k in v}.pop()
+        cells = ['%.3g' % v[(s, spp)] if (s, spp) in v else '' for s in samplers]
+        print(f'| {spp} × {split} | {mode} | ' + ' | '.join(cells) + ' |')
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument('dirs', nargs='*')
+    p.add_argument('--ratio-spp', type=int)
+    p.add_argument('--base', default='sobol')
+    p.add_argument('--median', action='store_true')
+    p.add_argument('--splitting')
+    p.add_argument('--samplers')
+    args = p.parse_args()
+    if args.splitting:
+        splitting_table(args)
+    elif args.dirs:
+        curves_table(args)
+    else:
+        p.error('give a DIR or --splitting ROOT')
+
+
+if __name__ == '__main__':
+    main()
