@@ -67,8 +67,14 @@ sweep() {
     (( pixels * k <= ${FILM_MAX_POINTS:-65536} )) && filmspp+="${filmspp:+,}$k"
   done
   [[ -n "$filmspp" ]] || { echo "$name: film-wide $film skipped (W H spp > FILM_MAX_POINTS)"; return 0; }
+  # --report-spp names spp of the full sweep, which the film-wide one may lack: left out here.
+  local flags=() skip=""
+  for k in "$@"; do
+    if [[ -n "$skip" ]]; then skip=""; elif [[ "$k" == --report-spp ]]; then skip=1
+    elif [[ "$k" != --report-spp=* ]]; then flags+=("$k"); fi
+  done
   nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/${REF_NAME:-$name}/reference.exr" \
-    --samplers "$film,sobol" --seeds "${SEEDS:-4}" --spp "$filmspp" "$@" -o "$OUT/$name/film-wide"
+    --samplers "$film,sobol" --seeds "${SEEDS:-4}" --spp "$filmspp" "${flags[@]}" -o "$OUT/$name/film-wide"
   echo "$name (film-wide $film, spp $filmspp): $OUT/$name/film-wide/report.html"
   column -t -s, "$OUT/$name/film-wide/summary.csv" | cut -c1-140
 }

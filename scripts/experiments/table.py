@@ -9,7 +9,8 @@
       are joined; a sampler already listed keeps its first DIR's row.
   table.py --splitting ROOT [--samplers a,b,c]
       experiment 5: rows (spp x splits, mode) from ROOT/split*-*/summary.csv, one column per
-      sampler.
+      sampler; with --plot FILE.png also MSE against splits per sampler (partitioned solid,
+      independent dashed; matplotlib).
 """
 import argparse
 import csv
@@ -78,6 +79,28 @@ def splitting_table(args):
         spp = {k[1] for k in v}.pop()
         cells = ['%.3g' % v[(s, spp)] if (s, spp) in v else '' for s in samplers]
         print(f'| {spp} × {split} | {mode} | ' + ' | '.join(cells) + ' |')
+    if args.plot:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=90)
+        for k, s in enumerate(samplers):
+            for mode, style in (('partition', '-'), ('independent', '--')):
+                pts = sorted((split, v[(s, {q[1] for q in v}.pop())]) for split, m, v, _ in rows
+                             if m == mode and (s, {q[1] for q in v}.pop()) in v)
+                if pts:
+                    ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker='o', ms=3,
+                            color=f'C{k}', label=f'{s} ({mode})' if mode == 'partition' else None)
+        ax.set_xscale('log', base=2)
+        ax.set_yscale('log')
+        ax.set_xticks([1, 2, 4, 8, 16], ['16x1', '8x2', '4x4', '2x8', '1x16'])
+        ax.set_xlabel('spp x splits (16 combined samples); dashed: --split-mode independent')
+        ax.set_ylabel('mean MSE - floor')
+        ax.set_title('trajectory splitting: mean MSE over the seeds')
+        ax.grid(True, which='both', alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(args.plot)
 
 
 def main():
@@ -88,6 +111,7 @@ def main():
     p.add_argument('--median', action='store_true')
     p.add_argument('--splitting')
     p.add_argument('--samplers')
+    p.add_argument('--plot')
     args = p.parse_args()
     if args.splitting:
         splitting_table(args)
