@@ -7,6 +7,9 @@
       MSE over the seeds (from curves.csv; no floor subtracted), and the ratio to --base at
       spp R (default: the middle spp). Several DIRs (e.g. a sweep and its film-wide/ part)
       are joined; a sampler already listed keeps its first DIR's row.
+  table.py DIR [DIR...] --labels A,B,... [--spp 1,16] [--median]
+      side by side: one column per (DIR, spp), headed "A, spp" (experiment 7: light sets and
+      references).
   table.py --splitting ROOT [--samplers a,b,c]
       experiment 5: rows (spp x splits, mode) from ROOT/split*-*/summary.csv, one column per
       sampler; with --plot FILE.png also MSE against splits per sampler (partitioned solid,
@@ -62,6 +65,25 @@ def curves_table(args):
         print(f'| {short(s)} | ' + ' | '.join(cells) + f' | {ratio} |')
 
 
+def wide_table(args):
+    labels = args.labels.split(',')
+    if len(labels) != len(args.dirs):
+        sys.exit('table.py: --labels needs one label per DIR')
+    cols, order = [], []
+    for label, d in zip(labels, args.dirs):
+        v, o = load(d, args.median)
+        order += [s for s in o if s not in order]
+        spps = sorted({k[1] for k in v})
+        if args.spp:
+            spps = [k for k in spps if k in {int(x) for x in args.spp.split(',')}]
+        cols += [(f'{label}, {k}', v, k) for k in spps]
+    print('| sampler | ' + ' | '.join(c[0] for c in cols) + ' |')
+    print('|' + '---|' * (len(cols) + 1))
+    for s in order:
+        cells = ['%.3g' % v[(s, k)] if (s, k) in v else '' for _, v, k in cols]
+        print(f'| {short(s)} | ' + ' | '.join(cells) + ' |')
+
+
 def splitting_table(args):
     rows, samplers = [], args.samplers.split(',') if args.samplers else None
     for name in os.listdir(args.splitting):
@@ -112,9 +134,13 @@ def main():
     p.add_argument('--splitting')
     p.add_argument('--samplers')
     p.add_argument('--plot')
+    p.add_argument('--labels')
+    p.add_argument('--spp')
     args = p.parse_args()
     if args.splitting:
         splitting_table(args)
+    elif args.dirs and args.labels:
+        wide_table(args)
     elif args.dirs:
         curves_table(args)
     else:
