@@ -3,7 +3,9 @@
 # a varying number of light sets, against (a) an IGI reference with very many light sets (IGI's
 # bias -- clamping, missing short paths -- is in both, so the curves show the sampling error
 # alone) and (b) a path-traced reference (the curves then level off at IGI's bias).
-#   bash scripts/experiments/07-igi.sh      (RES=64x64 SEEDS=3)
+#   bash scripts/experiments/07-igi.sh      (RES=64x64 SEEDS=8 SPP=1,4,16 SETS_LIST="4 16 64")
+# The means over the seeds are dominated by single fireflies: read the medians
+# (scripts/experiments/table.py --median OUT/igi-vs-igi/sets16).
 source "$(dirname "$0")/common.sh"
 RES="${RES:-64x64}"
 scene="$ROOT/scenes/cornell-box/cornell_box.gltf"
@@ -27,7 +29,7 @@ for sets in ${SETS_LIST:-4 16 64}; do
   for against in igi path; do
     name="igi-vs-$against"
     nice -n 10 "$TESSERA" msecurve --scene "$scene" --reference "$OUT/$name/reference.exr" \
-      --samplers "$samplers" --seeds "${SEEDS:-3}" --spp "${SPP:-1,4,16,64}" "${igi[@]}" "${pixel[@]}" \
+      --samplers "$samplers" --seeds "${SEEDS:-8}" --spp "${SPP:-1,4,16}" "${igi[@]}" "${pixel[@]}" \
       --igi-sets "$sets" -o "$OUT/$name/sets$sets"
   done
 done

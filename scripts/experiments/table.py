@@ -6,7 +6,8 @@
       reference's noise floor (summary.csv's mean_mse_minus_floor), or with --median the median
       MSE over the seeds (from curves.csv; no floor subtracted), and the ratio to --base at
       spp R (default: the middle spp). Several DIRs (e.g. a sweep and its film-wide/ part)
-      are joined; a sampler already listed keeps its first DIR's row.
+      are joined; a sampler already listed keeps its first DIR's row. --plot FILE.png: the
+      rows as log-log curves (e.g. of medians, which msecurve's own plot does not draw).
   table.py DIR [DIR...] --labels A,B,... [--spp 1,16] [--median]
       side by side: one column per (DIR, spp), headed "A, spp" (experiment 7: light sets and
       references).
@@ -63,6 +64,25 @@ def curves_table(args):
         cells = ['%.3g' % val[(s, k)] if (s, k) in val else '' for k in spps]
         ratio = '%.2f' % (val[(s, rs)] / base) if base and (s, rs) in val else ''
         print(f'| {short(s)} | ' + ' | '.join(cells) + f' | {ratio} |')
+    if args.plot:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4.5), dpi=90)
+        for k, s in enumerate(order):
+            pts = [(x, val[(s, x)]) for x in spps if (s, x) in val and val[(s, x)] > 0]
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], marker='o', ms=3,
+                    color=f'C{k % 10}', ls='-' if k < 10 else '--', label=short(s))
+        ax.set_xscale('log', base=2)
+        ax.set_yscale('log')
+        ax.set_xticks(spps, [str(x) for x in spps])
+        ax.set_xlabel('samples per pixel')
+        ax.set_ylabel('median MSE over the seeds' if args.median else 'mean MSE - floor')
+        ax.set_title(args.title or os.path.basename(os.path.normpath(args.dirs[0])))
+        ax.grid(True, which='both', alpha=0.3)
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(args.plot)
 
 
 def wide_table(args):
@@ -135,6 +155,7 @@ def main():
     p.add_argument('--samplers')
     p.add_argument('--plot')
     p.add_argument('--labels')
+    p.add_argument('--title')
     p.add_argument('--spp')
     args = p.parse_args()
     if args.splitting:
