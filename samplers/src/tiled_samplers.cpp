@@ -292,7 +292,7 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
             cachedPixel_ = pixel_;
             cacheValid_ = true;
             latinSets_.clear();
-            for (Dimension& dim : dimensions_) dim.set.reset(), dim.pairing.clear(), dim.strata.clear();
+            for (Dimension& dim : dimensions_) dim.set.reset(), dim.pairing.v.clear(), dim.strata.v.clear();
         }
     }
     Point2f GetPixel2D() override {
@@ -333,27 +333,38 @@ class TiledSampler final : public SamplerBase<TiledSampler> {
     // of image samples with its points and the order of the 1D strata. Both orders are
     // Fisher-Yates shuffles seeded from the dimension's hash: a few nanoseconds per element,
     // where a cycle-walking permutation per element cost a third of the sampler's time.
+    // Each entry is reused only for the same size and key: with independent splitting the key
+    // changes with every image sample of the pixel, and each sample must get its own set.
+    struct Order {
+        std::vector<uint32_t> v;
+        uint64_t key = 0;
+    };
     struct Dimension {
         std::optional<ToroidalTiledSet> set;
-        std::vector<uint32_t> pairing, strata;
+        uint64_t setKey = 0;
+        Order pairing, strata;
     };
     static constexpr int kCachedDimensions = 128;
     const ToroidalTiledSet& SetOf(int d, int m, uint64_t h) {
-        std::optional<ToroidalTiledSet>& set =
-            d >= 0 && d < kCachedDimensions ? dimensions_[size_t(d)].set : scratch_.set;
-        if (!set || set->Size() != m || d >= kCachedDimensions) set.emplace(SetFor(m), m, h);
-        return *set;
-    }
-    const uint32_t* Shuffle(int d, std::vector<uint32_t> Dimension::*which, uint32_t n, uint64_t key) {
         const bool cached = d >= 0 && d < kCachedDimensions;
-        std::vector<uint32_t>& v = (cached ? dimensions_[size_t(d)] : scratch_).*which;
-        if (!cached || v.size() != n) {
-            v.resize(n);
-            for (uint32_t k = 0; k < n; ++k) v[k] = k;
-            tiling::SplitMix64 rng(MixBits(key ^ 0x5851f42d4c957f2dull));
-            for (uint32_t k = n; k > 1; --k) std::swap(v[k - 1], v[size_t(rng.Below(k))]);
+        Dimension& dim = cached ? dimensions_[size_t(d)] : scratch_;
+        if (!cached || !dim.set || dim.set->Size() != m || dim.setKey != h) {
+            dim.set.emplace(SetFor(m), m, h);
+            dim.setKey = h;
         }
-        return v.data();
+        return *dim.set;
+    }
+    const uint32_t* Shuffle(int d, Order Dimension::*which, uint32_t n, uint64_t key) {
+        const bool cached = d >= 0 && d < kCachedDimensions;
+        Order& o = (cached ? dimensions_[size_t(d)] : scratch_).*which;
+        if (!cached || o.v.size() != n || o.key != key) {
+            o.v.resize(n);
+            o.key = key;
+            for (uint32_t k = 0; k < n; ++k) o.v[k] = k;
+            tiling::SplitMix64 rng(MixBits(key ^ 0x5851f42d4c957f2dull));
+            for (uint32_t k = n; k > 1; --k) std::swap(o.v[k - 1], o.v[size_t(rng.Below(k))]);
+        }
+        return o.v.data();
     }
     int ImagePoints(Point2i pixel, std::vector<Point2f>* out) const {
         return filmSet_ ? filmSet_->PixelPoints(pixel, out) : film_.PixelPoints(pixel, out);

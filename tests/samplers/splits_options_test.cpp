@@ -126,6 +126,31 @@ TEST(Splits, SobolBlocksAreNetsAndSoIsTheirUnion) {
     }
 }
 
+TEST(Splits, IndependentSplitsGiveEveryImageSampleItsOwnPoints) {
+    // With independent splitting every image sample of a pixel draws its own K points (and 1D
+    // values): no two of the pixel's n * K may coincide. The tiled samplers once kept a
+    // dimension's set per pixel by size alone and gave all n image samples the first one's.
+    for (const SamplerInfo& info : ListSamplers()) {
+        auto s = Make(info.name, 8);
+        const Point2i pixel{5, 3};
+        const int n = s->SamplesInPixel(pixel), k = 2;
+        ASSERT_GE(n, 4) << info.name;
+        std::set<std::pair<float, float>> points;
+        std::set<float> values;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < k; ++j) {
+                s->StartPixelSample(pixel, i);
+                s->GetPixel2D();
+                s->StartSplit(j, k, 2, SplitMode::Independent);
+                const Point2f p = s->Get2D();
+                points.insert({p.x, p.y});
+                values.insert(s->Get1D());
+            }
+        EXPECT_EQ(points.size(), size_t(n * k)) << info.name << ": 2D points of " << n << " x " << k;
+        EXPECT_EQ(values.size(), size_t(n * k)) << info.name << ": 1D values of " << n << " x " << k;
+    }
+}
+
 TEST(Splits, DimensionsBeforeTheSplitUnchanged) {
     // The camera dimensions (before StartSplit) are the unsplit sampler's; values after it are
     // pure functions of (pixel, sample, split, dimension).
