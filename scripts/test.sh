@@ -53,15 +53,21 @@ if has_stage asan; then
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTESSERA_SANITIZE=ON \
         -DTESSERA_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-asan -j "$jobs"
-  # Every test process (and the tessera command the CLI tests start) inherits these. The slow
-  # unwinder (fast_unwind_on_malloc=0) gives leaks their whole stack, which lsan.supp needs.
+  # Every test process (and the tessera command the CLI tests start) inherits these.
   # samplers_embed_install is left out: it builds and installs its own release configuration,
   # the same as in the release stage, without sanitizers.
-  LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0" \
-  ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:fast_unwind_on_malloc=0" \
-  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-    ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
-          -E '^samplers_embed_install$'
+  # ASan's default frame-pointer unwinder records each allocation's stack; the slow unwinder
+  # (fast_unwind_on_malloc=0) made the CGAL-heavy tests 5-8x slower still. Only the tests that
+  # make OpenImageIO's PNG reader leak need it, for lsan.supp's entry to see the reader's frame
+  # past libstdc++ (no frame pointers there): they run in a second pass (docs/errors.md).
+  export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
+  export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+  asan="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  png_leak='GltfValidation\.UndecodableImage|BadInput\.MessagesFromFilesStayOneLine|BadInput\.TilingAndSamplers'
+  ASAN_OPTIONS="$asan" ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
+      -E "^(samplers_embed_install|$png_leak)\$"
+  ASAN_OPTIONS="$asan:fast_unwind_on_malloc=0" ctest --test-dir build-asan --output-on-failure \
+      -j "$jobs" --timeout 600 -R "^($png_leak)\$"
   end "asan"
 fi
 
