@@ -6,10 +6,9 @@
 #   fuzz     the four fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded
 #            run of TESSERA_FUZZ_SECONDS (default 60) wall time in total, on both cores.
 # TESSERA_CI_STAGES selects stages (default "release fuzz"; "release asan fuzz" runs all three).
-# The asan stage is not in the default yet: the whole suite has not been run to the end under
-# it on the shared development machine, so neither its result nor its time is known
-# (docs/errors.md says which parts passed). Each stage prints its wall time and its CPU time
-# (user + sys of everything it ran).
+# The asan stage is not in the default: the whole suite passes under it, but it takes about
+# the 30 minutes all of CI may take (docs/errors.md has the figures). Each stage prints its
+# wall time and its CPU time (user + sys of everything it ran).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -56,16 +55,24 @@ if has_stage asan; then
   # Every test process (and the tessera command the CLI tests start) inherits these.
   # samplers_embed_install is left out: it builds and installs its own release configuration,
   # the same as in the release stage, without sanitizers.
-  # ASan's default frame-pointer unwinder records each allocation's stack; the slow unwinder
-  # (fast_unwind_on_malloc=0) made the CGAL-heavy tests 5-8x slower still. Only the tests that
-  # make OpenImageIO's PNG reader leak need it, for lsan.supp's entry to see the reader's frame
-  # past libstdc++ (no frame pointers there): they run in a second pass (docs/errors.md).
+  # Three passes, one ASAN_OPTIONS each (docs/errors.md):
+  # 1. everything else, with ASan's default frame-pointer unwinder for allocation stacks;
+  # 2. the tests that build tile sets (and the CGAL comparison): CGAL's triangulations allocate
+  #    so often that recording the allocation stacks was half their time (10-100x the release
+  #    build), so malloc_context_size=0 there -- every bad access and leak still fails the
+  #    test, its report only lacks the allocation's stack (rerun the test without it to see);
+  # 3. the tests that make OpenImageIO's PNG reader leak: lsan.supp's entry must see the
+  #    reader's frame past libstdc++ (no frame pointers), so the slow unwinder, which would
+  #    cost 5-8x more everywhere else.
   export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
   asan="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  cgal='(Methods/)?TileSetBuild\..*|TilesetCli\..*|Fpo\.FlatTriangulationMatchesCgalBitForBit'
   png_leak='GltfValidation\.UndecodableImage|BadInput\.MessagesFromFilesStayOneLine|BadInput\.TilingAndSamplers'
   ASAN_OPTIONS="$asan" ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
-      -E "^(samplers_embed_install|$png_leak)\$"
+      -E "^(samplers_embed_install|$cgal|$png_leak)\$"
+  ASAN_OPTIONS="$asan:malloc_context_size=0" ctest --test-dir build-asan --output-on-failure \
+      -j "$jobs" --timeout 1800 -R "^($cgal)\$"
   ASAN_OPTIONS="$asan:fast_unwind_on_malloc=0" ctest --test-dir build-asan --output-on-failure \
       -j "$jobs" --timeout 600 -R "^($png_leak)\$"
   end "asan"

@@ -36,9 +36,16 @@ std::string RecordedOptions(const std::string& bytes) {
 TEST(TilesetCli, ShippedSmallSetsRebuildBitForBit) {
     // ccvt nt = 32: its restricted CCVT leaves a site on the frame's boundary, which the
     // builder once took for a point inside the frame ("an interior point left the interior").
+    // The sanitizer build leaves out the nt = 64 sets (minutes each under ASan; the same
+    // code as nt = 16).
+#ifdef TESSERA_SANITIZED_TESTS
+    for (const char* name : {"fpo-c2-complete-nt16.tset", "ccvt-c2-complete-nt16.tset",
+                             "ccvt-c2-complete-nt32.tset"}) {
+#else
     for (const char* name : {"fpo-c2-complete-nt16.tset", "fpo-c2-complete-nt64.tset",
                              "ccvt-c2-complete-nt16.tset", "ccvt-c2-complete-nt64.tset",
                              "ccvt-c2-complete-nt32.tset"}) {
+#endif
         const std::string shipped = Slurp(Shipped(name));
         ASSERT_FALSE(shipped.empty()) << name;
         const std::string out = Tmp(name), options = RecordedOptions(shipped);
