@@ -57,14 +57,14 @@ BENCHMARK(BM_FpoToTarget)
 // Quality of the default against the arithmetic and order of before issue 16
 // (FpoTriangulation::CgalLegacy, the same points as then) from the same random points:
 // deltaX, mean delta_x and psi (bond-orientational order) of the result, per seed.
-void BM_FpoQuality(benchmark::State& s) {
+// FPO from random points (n = range 0, seed = range 2) with options `o`; the counters give the
+// iterations and the quality of the result (deltaX, mean delta_x, psi).
+void FpoQualityRun(benchmark::State& s, FpoOptions o) {
     FpoResult result;
     std::vector<Point2d> points;
+    o.maxIterations = 5000;
     for (auto _ : s) {
         points = RandomPoints(size_t(s.range(0)), uint64_t(s.range(2)));
-        FpoOptions o;
-        o.maxIterations = 5000;
-        if (s.range(1) == 1) o.triangulation = FpoTriangulation::CgalLegacy;
         std::string error;
         if (!FarthestPointOptimize(points, o, &result, &error)) s.SkipWithError(error.c_str());
     }
@@ -76,6 +76,12 @@ void BM_FpoQuality(benchmark::State& s) {
     s.counters["avgMindist"] = st.avgMindist;
     s.counters["psi"] = st.psi;
 }
+
+void BM_FpoQuality(benchmark::State& s) {
+    FpoOptions o;
+    if (s.range(1) == 1) o.triangulation = FpoTriangulation::CgalLegacy;
+    FpoQualityRun(s, o);
+}
 BENCHMARK(BM_FpoQuality)
     ->ArgNames({"n", "legacy", "seed"})  // legacy 1: before issue 16
     ->ArgsProduct({{4096}, {1, 0}, {1, 2, 3, 4, 5}})
@@ -85,23 +91,9 @@ BENCHMARK(BM_FpoQuality)
 // the default before) from the same random points, per seed: iterations to deltaX 0.925 and
 // the quality of the result (deltaX, mean delta_x, psi).
 void BM_FpoOverRelaxation(benchmark::State& s) {
-    FpoResult result;
-    std::vector<Point2d> points;
-    for (auto _ : s) {
-        points = RandomPoints(size_t(s.range(0)), uint64_t(s.range(2)));
-        FpoOptions o;
-        o.maxIterations = 5000;
-        o.overRelaxation = double(s.range(1)) / 10;
-        std::string error;
-        if (!FarthestPointOptimize(points, o, &result, &error)) s.SkipWithError(error.c_str());
-    }
-    PointSetStats st;
-    std::string error;
-    ComputeStats(points, &st, &error);
-    s.counters["iterations"] = result.iterations;
-    s.counters["deltaX"] = st.mindist;
-    s.counters["avgMindist"] = st.avgMindist;
-    s.counters["psi"] = st.psi;
+    FpoOptions o;
+    o.overRelaxation = double(s.range(1)) / 10;
+    FpoQualityRun(s, o);
 }
 BENCHMARK(BM_FpoOverRelaxation)
     ->ArgNames({"n", "omega10", "seed"})
