@@ -54,9 +54,6 @@ BENCHMARK(BM_FpoToTarget)
     ->Args({65536, 2})->Args({65536, 3})->Args({262144, 2})->Args({262144, 3})
     ->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime()->MeasureProcessCPUTime();
 
-// Quality of the default against the arithmetic and order of before issue 16
-// (FpoTriangulation::CgalLegacy, the same points as then) from the same random points:
-// deltaX, mean delta_x and psi (bond-orientational order) of the result, per seed.
 // FPO from random points (n = range 0, seed = range 2) with options `o`; the counters give the
 // iterations and the quality of the result (deltaX, mean delta_x, psi).
 void FpoQualityRun(benchmark::State& s, FpoOptions o) {
@@ -77,6 +74,9 @@ void FpoQualityRun(benchmark::State& s, FpoOptions o) {
     s.counters["psi"] = st.psi;
 }
 
+// Quality of the default against the arithmetic and order of before issue 16
+// (FpoTriangulation::CgalLegacy, the same points as then) from the same random points:
+// deltaX, mean delta_x and psi (bond-orientational order) of the result, per seed.
 void BM_FpoQuality(benchmark::State& s) {
     FpoOptions o;
     if (s.range(1) == 1) o.triangulation = FpoTriangulation::CgalLegacy;
