@@ -1,8 +1,10 @@
 // Linked into every test binary that creates samplers by name (tests/CMakeLists.txt): the
 // untiled references `fpo` and `ccvt` get the checked-in film-wide sets
-// tests/samplers/data/film-{fpo,ccvt}-4096.txt (made by `tessera points gen --method fpo|ccvt
-// -n 4096 --seed 1`, the same construction the tool's cache uses) instead of building one per
-// test. The sampler lays a set over a square of sqrt(4096 / spp) pixels and repeats it where the
+// tests/samplers/data/film-{fpo,ccvt}-4096.txt instead of building one per test: made by
+// `tessera points gen --method fpo|ccvt -n 4096 --seed 1` before issue 16 changed both
+// defaults (ccvt's file is `--schedule sorted` today; fpo's came from the CGAL arithmetic of
+// FpoTriangulation::CgalLegacy, which the command no longer offers). Kept as they are: the
+// regression calibration (tests/renderer/calibration/) was measured with them. The sampler lays a set over a square of sqrt(4096 / spp) pixels and repeats it where the
 // film is larger: still one valid, unbiased image plane (every point shifted by the seed).
 #include <string>
 
