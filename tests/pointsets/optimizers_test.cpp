@@ -501,29 +501,28 @@ TEST(Fpo, OverRelaxationNeedsFewerIterationsForTheSameQuality) {
     EXPECT_LE(sq.psi, 0.45);
     EXPECT_NEAR(sq.psi, sp.psi, 0.02);
 
+    // Runs that must ignore the option: the same points with w = 1 and with w.
+    auto sameWithAndWithout = [&](const std::vector<Point2d>& from, FpoOptions with, double w) {
+        auto a = from, b = from;
+        with.overRelaxation = 1;
+        EXPECT_TRUE(FarthestPointOptimize(a, with, nullptr, &e)) << e;
+        with.overRelaxation = w;
+        EXPECT_TRUE(FarthestPointOptimize(b, with, nullptr, &e)) << e;
+        return a == b;
+    };
     auto reference = RandomPoints(256, 31);
     ASSERT_TRUE(FarthestPointOptimize(reference, FpoOptions(), nullptr, &e)) << e;
     TileFrame t = MakeTileFrame(reference, 0.925, 32);
-    auto a = t.points, b = t.points;
     FpoOptions r;
     r.fixedCount = t.fixed;
     r.disallowed = &t.region;
     r.maxIterations = 30;
-    r.overRelaxation = 1;
-    ASSERT_TRUE(FarthestPointOptimize(a, r, nullptr, &e)) << e;
-    r.overRelaxation = 1.9;
-    ASSERT_TRUE(FarthestPointOptimize(b, r, nullptr, &e)) << e;
-    EXPECT_EQ(a, b);
+    EXPECT_TRUE(sameWithAndWithout(t.points, r, 1.9)) << "restricted";
     // The local variant stays the thesis's (only the hybrid's local phase is over-relaxed).
-    auto l1 = RandomPoints(1024, 9), l2 = l1;
     FpoOptions lo;
     lo.variant = FpoVariant::Local;
     lo.maxIterations = 20;
-    lo.overRelaxation = 1;
-    ASSERT_TRUE(FarthestPointOptimize(l1, lo, nullptr, &e)) << e;
-    lo.overRelaxation = 1.5;
-    ASSERT_TRUE(FarthestPointOptimize(l2, lo, nullptr, &e)) << e;
-    EXPECT_EQ(l1, l2);
+    EXPECT_TRUE(sameWithAndWithout(RandomPoints(1024, 9), lo, 1.5)) << "local";
 
     for (double w : {0.5, 0.999, 2.0, std::nan("")}) {
         auto c = RandomPoints(64, 1);

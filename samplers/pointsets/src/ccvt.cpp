@@ -173,20 +173,7 @@ float Extreme(const float* v, size_t n) {
 // Position of the first largest (Max) or smallest value of v[0, n), n >= 1.
 template <bool Max>
 size_t FirstExtreme(const float* v, size_t n) {
-    size_t k = 0;
-    float m = v[0];
-#if defined(__SSE2__)
-    if (n >= 4) {
-        __m128 vm = _mm_loadu_ps(v);
-        for (k = 4; k + 4 <= n; k += 4)
-            vm = Max ? _mm_max_ps(vm, _mm_loadu_ps(v + k))
-                     : _mm_min_ps(vm, _mm_loadu_ps(v + k));
-        float lanes[4];
-        _mm_storeu_ps(lanes, vm);
-        for (float l : lanes) m = Max ? std::max(m, l) : std::min(m, l);
-    }
-#endif
-    for (; k < n; ++k) m = Max ? std::max(m, v[k]) : std::min(m, v[k]);
+    const float m = Extreme<Max>(v, n);
     size_t p = 0;
     while (!(v[p] == m)) ++p;
     return p;
