@@ -261,8 +261,8 @@ std::vector<Point2d> Generate(const MethodOptions& o, ProgressLine* progressLine
         fo.targetMindist = o.target;
         fo.minGain = o.minGain;
         if (!(o.overRelaxation >= 1 && o.overRelaxation < 2))
-            throw CommandError("--over-relaxation: expected a value in [1, 2), got " +
-                               std::to_string(o.overRelaxation));
+            throw CommandError("--over-relaxation " + FormatNumber(o.overRelaxation) +
+                               ": must be in [1, 2)");
         fo.overRelaxation = o.overRelaxation;
         if (o.iterations > 0) fo.maxIterations = o.iterations;
         fo.fixedCount = o.fixed;

@@ -82,7 +82,7 @@ TEST_F(PointsCli, ErrorsAreOneLineAndLeaveNoFile) {
     EXPECT_EQ(RunTool("points gen --method dart --threshold 0.99 -n 500 -q -o " + o, &out), 1);
     EXPECT_FALSE(Exists(o));
     EXPECT_EQ(RunTool("points gen --method fpo --over-relaxation 2 -n 64 -q -o " + o, &out), 1);
-    EXPECT_NE(out.find("--over-relaxation: expected a value in [1, 2)"), std::string::npos) << out;
+    EXPECT_NE(out.find("--over-relaxation 2: must be in [1, 2)"), std::string::npos) << out;
     EXPECT_FALSE(Exists(o));
     EXPECT_EQ(RunTool("points gen --method ccvt --schedule nosuch -n 64 -q -o " + o, &out), 1);
     EXPECT_EQ(out, "tessera: --schedule: expected auto, sorted or regions, got 'nosuch'\n") << out;
