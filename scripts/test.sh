@@ -5,14 +5,13 @@
 #            under it, LeakSanitizer with tests/fuzz/lsan.supp for every test process;
 #   fuzz     the four fuzz targets (build-fuzz/, clang): each seed corpus once, then a bounded
 #            run of TESSERA_FUZZ_SECONDS (default 60) wall time in total, on both cores.
-# TESSERA_CI_STAGES selects stages (default "release fuzz"; "release asan fuzz" runs all three).
-# The asan stage is not in the default: the whole suite passes under it, but it takes about
-# the 30 minutes all of CI may take (docs/errors.md has the figures). Each stage prints its
-# wall time and its CPU time (user + sys of everything it ran).
+# TESSERA_CI_STAGES selects stages (default all three, "release asan fuzz"; any list selects
+# some, e.g. "release" for a quick local check). Each stage prints its wall time and its CPU
+# time (user + sys of everything it ran); docs/errors.md has the figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-stages=${TESSERA_CI_STAGES:-release fuzz}
+stages=${TESSERA_CI_STAGES:-release asan fuzz}
 fuzz_seconds=${TESSERA_FUZZ_SECONDS:-60}
 has_stage() { [[ " $stages " == *" $1 "* ]]; }
 
@@ -61,6 +60,7 @@ if has_stage asan; then
   #    so often that recording the allocation stacks was half their time (10-100x the release
   #    build), so malloc_context_size=0 there -- every bad access and leak still fails the
   #    test, its report only lacks the allocation's stack (rerun the test without it to see);
+  #    and the sanitizer build's tile-set tests build smaller sets (TESSERA_SANITIZED_TESTS);
   # 3. the tests that make OpenImageIO's PNG reader leak: lsan.supp's entry must see the
   #    reader's frame past libstdc++ (no frame pointers), so the slow unwinder, which would
   #    cost 5-8x more everywhere else.

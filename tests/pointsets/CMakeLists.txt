@@ -7,8 +7,9 @@ if(TARGET tessera)
   add_dependencies(tessera_pointsets_tests tessera)  # cli_test.cpp runs it (skipped without it)
 endif()
 if(TESSERA_SANITIZE)
-  # Under ASan the builder's CGAL runs some 10-100x slower: the rebuild test keeps the
-  # shipped sets up to nt = 32 there (tileset_cli_test.cpp).
-  set_property(SOURCE tileset_cli_test.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-               TESSERA_SANITIZED_TESTS)
+  # Under ASan the builder's CGAL runs some 10-100x slower (its allocations): the tile-set
+  # tests build smaller sets there, through the same code (tile_set_test.cpp,
+  # tileset_cli_test.cpp; the release stage runs them at full size).
+  set_property(SOURCE tile_set_test.cpp tileset_cli_test.cpp APPEND PROPERTY
+               COMPILE_DEFINITIONS TESSERA_SANITIZED_TESTS)
 endif()

@@ -36,16 +36,27 @@ struct Built {
     TileSetFrame frame;
 };
 
-const Built& SmallBuild(samplers::TileSetMethod method) {
-    static std::map<int, Built> cache;
-    auto it = cache.find(int(method));
-    if (it != cache.end()) return it->second;
+// The small build the construction's tests look at (C = 2, nt = 16).
+TileSetBuildOptions SmallOptions(samplers::TileSetMethod method, int jobs) {
     TileSetBuildOptions o;
     o.method = method;
     o.colors = 2;
     o.pointsPerTile = 16;
     o.seed = 5;
-    o.jobs = 2;
+    o.jobs = jobs;
+#ifdef TESSERA_SANITIZED_TESTS
+    // Two restarts instead of FPO's 16: the same code paths, a quarter of the time, which
+    // under ASan is minutes per build (CGAL's allocations).
+    if (method == samplers::TileSetMethod::Fpo) o.restarts = 2;
+#endif
+    return o;
+}
+
+const Built& SmallBuild(samplers::TileSetMethod method) {
+    static std::map<int, Built> cache;
+    auto it = cache.find(int(method));
+    if (it != cache.end()) return it->second;
+    const TileSetBuildOptions o = SmallOptions(method, 2);
     Built b;
     std::string error;
     EXPECT_TRUE(BuildPointTileSet(o, &b.set, &b.frame, &error)) << error;
@@ -164,11 +175,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, TileSetBuild,
                          [](const auto& param) { return std::string(samplers::TileSetMethodName(param.param)); });
 
 TEST(TileSetBuild, DifferentJobCountsGiveTheSameSet) {
-    TileSetBuildOptions o;
-    o.colors = 2;
-    o.pointsPerTile = 16;
-    o.seed = 5;
-    o.jobs = 1;
+    const TileSetBuildOptions o = SmallOptions(samplers::TileSetMethod::Fpo, 1);
     PointTileSet one;
     std::string error;
     ASSERT_TRUE(BuildPointTileSet(o, &one, nullptr, &error)) << error;

@@ -33,13 +33,23 @@ std::string RecordedOptions(const std::string& bytes) {
     return bytes.substr(colon + 2, end - colon - 2);
 }
 
+// The FPO set the rebuild and shard tests build. Under the sanitizers the nt = 8 one: an FPO
+// build there takes minutes (CGAL's allocations under ASan), nt = 8 half of nt = 16's, through
+// the same code.
+#ifdef TESSERA_SANITIZED_TESTS
+const char* const kSmallFpoSet = "fpo-c2-complete-nt8.tset";
+const char* const kSmallFpoNt = "8";
+#else
+const char* const kSmallFpoSet = "fpo-c2-complete-nt16.tset";
+const char* const kSmallFpoNt = "16";
+#endif
+
 TEST(TilesetCli, ShippedSmallSetsRebuildBitForBit) {
     // ccvt nt = 32: its restricted CCVT leaves a site on the frame's boundary, which the
     // builder once took for a point inside the frame ("an interior point left the interior").
-    // The sanitizer build leaves out the nt = 64 sets (minutes each under ASan; the same
-    // code as nt = 16).
+    // The sanitizer build leaves out the nt = 64 sets and FPO nt = 16 (see kSmallFpoSet).
 #ifdef TESSERA_SANITIZED_TESTS
-    for (const char* name : {"fpo-c2-complete-nt16.tset", "ccvt-c2-complete-nt16.tset",
+    for (const char* name : {kSmallFpoSet, "ccvt-c2-complete-nt16.tset",
                              "ccvt-c2-complete-nt32.tset"}) {
 #else
     for (const char* name : {"fpo-c2-complete-nt16.tset", "fpo-c2-complete-nt64.tset",
@@ -54,7 +64,7 @@ TEST(TilesetCli, ShippedSmallSetsRebuildBitForBit) {
         EXPECT_EQ(Slurp(out), shipped) << name << " rebuilt with: " << options;
     }
     // One thread gives the same bytes.
-    const std::string shipped = Slurp(Shipped("fpo-c2-complete-nt16.tset"));
+    const std::string shipped = Slurp(Shipped(kSmallFpoSet));
     std::string log;
     ASSERT_EQ(Tool(RecordedOptions(shipped) + " --jobs 1 -q -o " + Tmp("j1.tset"), &log), 0) << log;
     EXPECT_EQ(Slurp(Tmp("j1.tset")), shipped);
@@ -63,7 +73,7 @@ TEST(TilesetCli, ShippedSmallSetsRebuildBitForBit) {
 TEST(TilesetCli, GnuParallelShardsMergeToTheSingleBuild) {
     std::string log;
     if (Shell("parallel --version", &log) != 0) GTEST_SKIP() << "GNU parallel is not installed";
-    const std::string shipped = Slurp(Shipped("fpo-c2-complete-nt16.tset"));
+    const std::string shipped = Slurp(Shipped(kSmallFpoSet));
     const std::string options = RecordedOptions(shipped);
     const std::string parts = Tmp("part");
     // The command of docs/tilesets.md.
@@ -79,7 +89,8 @@ TEST(TilesetCli, GnuParallelShardsMergeToTheSingleBuild) {
     EXPECT_NE(log.find("shard 3/4 is missing"), std::string::npos) << log;
     EXPECT_EQ(Tool("tileset merge " + parts + "0.tset " + parts + "0.tset " + parts + "2.tset " + parts + "3.tset -o " + Tmp("bad.tset"), &log), 1);
     EXPECT_NE(log.find("also given"), std::string::npos) << log;
-    ASSERT_EQ(Tool("tileset build --method fpo --colors 2 --nt 16 --seed 9 --shard 1/4 -q -o " + Tmp("other1.tset"), &log), 0) << log;
+    ASSERT_EQ(Tool("tileset build --method fpo --colors 2 --nt " + std::string(kSmallFpoNt) +
+                   " --seed 9 --shard 1/4 -q -o " + Tmp("other1.tset"), &log), 0) << log;
     EXPECT_EQ(Tool("tileset merge " + parts + "0.tset " + Tmp("other1.tset") + " " + parts + "2.tset " + parts + "3.tset -o " + Tmp("bad.tset"), &log), 1);
     EXPECT_NE(log.find("different builds"), std::string::npos) << log;
     EXPECT_EQ(log.rfind("tessera: ", 0), 0u) << log;
