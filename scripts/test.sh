@@ -66,7 +66,12 @@ if has_stage asan; then
   #    cost 5-8x more everywhere else.
   export LSAN_OPTIONS="suppressions=$PWD/tests/fuzz/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  asan="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+  # intercept_tls_get_addr=0: GCC 12's sanitizer runtime (up to GCC 13) takes a dynamic TLS
+  # block at offset 16 of a page for a pre-2.25 glibc block with a header, records a garbage
+  # range, and LeakSanitizer's tracer then dies at exit ("Tracer caught signal 11"), now and
+  # then in a process that dlopens the image module (google/sanitizers#1322). The cost:
+  # dynamic TLS is not scanned for pointers (a leak could only be reported falsely, not missed).
+  asan="detect_leaks=1:abort_on_error=1:strict_string_checks=1:intercept_tls_get_addr=0"
   cgal='(Methods/)?TileSetBuild\..*|TilesetCli\..*|Fpo\.FlatTriangulationMatchesCgalBitForBit'
   png_leak='GltfValidation\.UndecodableImage|BadInput\.MessagesFromFilesStayOneLine|BadInput\.TilingAndSamplers'
   ASAN_OPTIONS="$asan" ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 \
