@@ -18,6 +18,7 @@
 #include <embree3/rtcore.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -171,7 +172,9 @@ const Data& GetData() {
 }
 
 RTCDevice Device() {
-    static RTCDevice device = rtcNewDevice(nullptr);  // one per process, as in tessera
+    // One per process, as in tessera; EMBREE_BENCH_CONFIG (e.g. "isa=avx2") is passed to
+    // rtcNewDevice to compare Embree's ISA choices.
+    static RTCDevice device = rtcNewDevice(std::getenv("EMBREE_BENCH_CONFIG"));
     return device;
 }
 

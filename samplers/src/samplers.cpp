@@ -175,7 +175,13 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     explicit SobolSampler(const SamplerOptions& o)
         : SamplerBase(o), mask_(PermutationMask(static_cast<uint32_t>(spp_))) {}
     std::string Name() const override { return "sobol"; }
-    void OnStartPixelSample() {}
+    // The image sample's position in the pixel's set, once per image sample instead of one
+    // integer division per dimension.
+    void OnStartPixelSample() { UpdateIndex(); }
+    void SetPixelSampleCount(int n) override {
+        SamplerBase::SetPixelSampleCount(n);
+        UpdateIndex();
+    }
     float Sample1D(int d) const {
         uint64_t h = DimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
@@ -191,9 +197,13 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     }
 
   private:
+    void UpdateIndex() {
+        count_ = PixelCount(spp_);
+        index_ = static_cast<uint32_t>(sampleIndex_ % count_);
+    }
     uint32_t PermutedIndex(uint64_t h) const {
-        const int n = PixelCount(spp_);
-        const uint32_t i = static_cast<uint32_t>(sampleIndex_ % n);
+        const int n = count_;
+        const uint32_t i = index_;
         if (n == spp_)
             return PermutationElementMasked(i, static_cast<uint32_t>(n), mask_, uint32_t(h));
         return PermutationElement(i, static_cast<uint32_t>(n), static_cast<uint32_t>(h));
@@ -206,6 +216,8 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     }
 
     uint32_t mask_;  // PermutationMask(spp_)
+    int count_ = 1;       // PixelCount(spp_), set by UpdateIndex
+    uint32_t index_ = 0;  // sampleIndex_ % count_
 };
 
 // ---- zsobol -------------------------------------------------------------------------------
