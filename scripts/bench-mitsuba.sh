@@ -16,8 +16,10 @@
 # The table starts with the CPU model and its widest vector extension (AVX-512 lets Mitsuba
 # run 16-wide packets, AVX2 8-wide): figures measured on different CPUs are not comparable.
 #
-# Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded);
-# Mitsuba is timed around mi.render() + evaluation on a loaded scene. The runs are interleaved
+# Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded)
+# and the process CPU during it; Mitsuba is timed around mi.render() + evaluation on a loaded
+# scene. Two CPU ratios: against tessera's whole process (start-up, scene, BVH, image writing
+# included: the conservative one) and render only on both sides (tessera's sample loop). The runs are interleaved
 # (tessera's i-th, then Mitsuba's i-th), so both see the same drift of a shared machine.
 # Mitsuba's first render in a process includes JIT compilation of the kernels: it is reported
 # apart (cold) and the median is taken over the warm runs that follow. Medians of --runs runs
@@ -119,12 +121,15 @@ def tessera_run():
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         sys.exit(f"bench-mitsuba.sh: tessera failed: {p.stderr.strip()}")
-    # "<file>: WxH, N spp, sampler, integrator: T s, S M samples/s, R M rays/s"
-    m = re.findall(r": ([0-9.]+) s, ([0-9.]+) M samples/s, ([0-9.]+) M rays/s", p.stdout + p.stderr)
+    # "<file>: WxH, N spp, sampler, integrator: T s, S M samples/s, R M rays/s (...),
+    #  sample-loop CPU C s"
+    m = re.findall(r": ([0-9.]+) s, ([0-9.]+) M samples/s, ([0-9.]+) M rays/s.*"
+                   r"sample-loop CPU ([0-9.]+) s", p.stdout + p.stderr)
     if not m:
         sys.exit(f"bench-mitsuba.sh: unexpected tessera output: {p.stdout + p.stderr}")
     cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
-    return [float(v) for v in m[-1]] + [cpu]
+    t, sps, rps, loop = (float(v) for v in m[-1])
+    return [t, sps, rps, cpu, loop]
 img, wall, cpu = mitsuba_run(0)
 print(f"  mitsuba cold: {wall:.3f} s, CPU {cpu:.3f} s", file=sys.stderr)
 mcold, T, M = wall, [], []
@@ -133,19 +138,21 @@ for i in range(1, runs + 1):
     img, wall, cpu = mitsuba_run(i)
     M.append((wall, cpu))
     print(f"  run {i}: tessera {T[-1][0]:.3f} s ({T[-1][1]:.3f} M samples/s, {T[-1][2]:.2f} M "
-          f"rays/s, process CPU {T[-1][3]:.3f} s) | mitsuba {wall:.3f} s, CPU {cpu:.3f} s",
-          file=sys.stderr)
+          f"rays/s, process CPU {T[-1][3]:.3f} s, sample loop {T[-1][4]:.3f} s) | mitsuba "
+          f"{wall:.3f} s, CPU {cpu:.3f} s", file=sys.stderr)
 mi.util.write_bitmap(out, img, write_async=False)
 def med(v):
     v = sorted(v)
     return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
 ratios = [m[1] / t[3] for t, m in zip(T, M)]  # CPU, per interleaved pair
+loops = [m[1] / t[4] for t, m in zip(T, M)]   # render only on both sides
 print(" ".join(f"{med([t[k] for t in T]):.4f}" for k in range(4)), mi.__version__,
       f"{mcold:.4f} {med([m[0] for m in M]):.4f} {med([m[1] for m in M]):.4f}",
-      f"{min(ratios):.3f} {max(ratios):.3f}")
+      f"{min(ratios):.3f} {max(ratios):.3f}", f"{med([t[4] for t in T]):.4f}",
+      f"{min(loops):.3f} {max(loops):.3f}")
 EOF
 )"
-read -r T_MED T_SPS T_RPS T_CPU M_VERSION M_COLD M_MED M_CPU R_MIN R_MAX <<<"$R_OUT"
+read -r T_MED T_SPS T_RPS T_CPU M_VERSION M_COLD M_MED M_CPU R_MIN R_MAX T_LOOP L_MIN L_MAX <<<"$R_OUT"
 
 # --- report -----------------------------------------------------------------------------------
 CPU_MODEL="$(grep -m1 '^model name' /proc/cpuinfo | sed 's/.*: //' || true)"
@@ -169,11 +176,12 @@ awk -v scene="$SCENE" -v res="$RES" -v spp="$SPP" -v depth="$DEPTH" -v threads="
     -v runs="$RUNS" -v tmed="$T_MED" -v tsps="$T_SPS" -v trps="$T_RPS" -v mmed="$M_MED" \
     -v mcold="$M_COLD" -v samples="$SAMPLES" -v variant="$VARIANT" -v mver="$M_VERSION" \
     -v tcpu="$T_CPU" -v mcpu="$M_CPU" -v sampler="$SAMPLER" -v rrdepth="$RR_DEPTH" \
-    -v rmin="$R_MIN" -v rmax="$R_MAX" \
+    -v rmin="$R_MIN" -v rmax="$R_MAX" -v tloop="$T_LOOP" -v lmin="$L_MIN" -v lmax="$L_MAX" \
     -v cpu="${CPU_MODEL:-unknown}" -v vector="$VECTOR" -v cores="$(nproc)" 'BEGIN {
   printf "CPU %s (%s cores visible), widest vector extension %s\n", cpu, cores, vector
   printf "scene %s, %s, %d spp, max depth %d, rr depth %d, %d threads, sampler %s, median of %d runs\n", scene, res, spp, depth, rrdepth, threads, sampler, runs
-  printf "  tessera            %8.3f s  %6.3f M samples/s  %6.2f M rays/s  CPU %.3f s (whole process)\n", tmed, tsps, trps, tcpu
+  printf "  tessera            %8.3f s  %6.3f M samples/s  %6.2f M rays/s  CPU %.3f s (whole process; sample loop %.3f s)\n", tmed, tsps, trps, tcpu, tloop
   printf "  mitsuba %-11s%8.3f s  %6.3f M samples/s  CPU %.3f s (render only; cold, with JIT: %.3f s; mitsuba %s)\n", variant, mmed, samples / mmed / 1e6, mcpu, mcold, mver
   printf "  ratio mitsuba/tessera: wall time %.2f, CPU time %.2f (above 1: tessera is faster; CPU ratio of the interleaved pairs %.2f-%.2f)\n", mmed / tmed, mcpu / tcpu, rmin, rmax
+  printf "  ratio mitsuba/tessera, render only on both sides (tessera'"'"'s sample-loop CPU): %.2f (pairs %.2f-%.2f)\n", mcpu / tloop, lmin, lmax
 }'

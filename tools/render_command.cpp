@@ -120,12 +120,12 @@ void RunRender(const RenderCommandOptions& o) {
     for (const std::string& output : o.outputs) names += (names.empty() ? "" : ", ") + output;
     double perSample = 1.0 / double(std::max<uint64_t>(stats.samples, 1));
     std::printf("%s: %dx%d, %d spp, %s, %s: %.3f s, %.3f M samples/s, %.2f M rays/s "
-                "(per sample %.2f closest-hit + %.2f shadow)\n",
+                "(per sample %.2f closest-hit + %.2f shadow), sample-loop CPU %.3f s\n",
                 names.c_str(), res.x, res.y, o.spp, sampler->Name().c_str(),
                 o.flags.integrator.c_str(), stats.renderSeconds, double(stats.samples) / seconds * 1e-6,
                 double(stats.rays) / seconds * 1e-6,
                 double(stats.rays - stats.shadowRays) * perSample,
-                double(stats.shadowRays) * perSample);
+                double(stats.shadowRays) * perSample, stats.renderCpuSeconds);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -19,6 +21,15 @@
 #include "tessera/renderer/material.h"
 
 namespace tessera::renderer {
+namespace {
+// User + system CPU time of the process so far.
+double ProcessCpuSeconds() {
+    rusage u{};
+    if (getrusage(RUSAGE_SELF, &u) != 0) return 0.0;
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+}  // namespace
 
 bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sampler& sampler,
             Film* film, RenderStats* stats, const ProgressCallback& progress,
@@ -59,6 +70,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     ggx::AlbedoTerms(0.5f, 0.5f);  // builds the BSDF's energy table now, not in the first tile
     std::vector<Bounds2i> tiles = film->TileBounds(options.tileSize);
     auto t1 = Clock::now();
+    const double cpu1 = ProcessCpuSeconds();
     stats->setupSeconds = std::chrono::duration<double>(t1 - t0).count();
 
     // Tiles finish in any order; they are merged strictly in TileBounds order.
@@ -133,6 +145,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     });
 
     stats->renderSeconds = std::chrono::duration<double>(Clock::now() - t1).count();
+    stats->renderCpuSeconds = ProcessCpuSeconds() - cpu1;
     stats->samples = totalSamples;
     stats->rays = totalRays;
     stats->shadowRays = totalShadowRays;

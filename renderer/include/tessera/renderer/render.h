@@ -32,6 +32,10 @@ struct RenderOptions {
 struct RenderStats {
     double setupSeconds = 0.0;   // BVH build, lights, integrator preprocess
     double renderSeconds = 0.0;  // the sample loop
+    // CPU time (user + system) of the whole process during the sample loop: every render
+    // thread's, including idle workers' spinning; what a side-by-side benchmark compares with
+    // another renderer's render call.
+    double renderCpuSeconds = 0.0;
     uint64_t samples = 0;        // camera samples
     uint64_t rays = 0;           // every ray traced (camera, bounce, shadow)
     uint64_t shadowRays = 0;     // of which visibility tests
