@@ -177,18 +177,24 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     std::string Name() const override { return "sobol"; }
     // The image sample's position in the pixel's set, once per image sample instead of one
     // integer division per dimension.
-    void OnStartPixelSample() { UpdateIndex(); }
+    void OnStartPixelSample() {
+        UpdateIndex();
+        if (cachedPixelHash_ != pixelHash_) {  // another pixel: its dimension hashes differ
+            cachedPixelHash_ = pixelHash_;
+            cachedDimensions_ = 0;
+        }
+    }
     void SetPixelSampleCount(int n) override {
         SamplerBase::SetPixelSampleCount(n);
         UpdateIndex();
     }
     float Sample1D(int d) const {
-        uint64_t h = DimensionHash(d);
+        uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
         return FixedToUnitFloat(FastOwenSobol32(index, 0, uint32_t(h >> 32)));
     }
     Point2f Sample2D(int d) const {
-        uint64_t h = DimensionHash(d);
+        uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
         // A third 32-bit seed from the same hash: the high half of an odd multiple.
         uint32_t h2 = static_cast<uint32_t>((h * kGolden2) >> 32);
@@ -197,6 +203,18 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     }
 
   private:
+    // DimensionHash(d), kept per pixel for the first 64 dimensions: every image sample of a
+    // pixel draws the same dimensions with the same hashes (unless split independently,
+    // where the hash takes the sample too).
+    uint64_t PixelDimensionHash(int d) const {
+        if (d >= kCachedDimensions || d < 0 || IndependentSplit(d)) return DimensionHash(d);
+        const uint64_t bit = uint64_t(1) << d;
+        if (!(cachedDimensions_ & bit)) {
+            dimensionHash_[d] = DimensionHash(d);
+            cachedDimensions_ |= bit;
+        }
+        return dimensionHash_[d];
+    }
     void UpdateIndex() {
         count_ = PixelCount(spp_);
         index_ = static_cast<uint32_t>(sampleIndex_ % count_);
@@ -218,6 +236,10 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     uint32_t mask_;  // PermutationMask(spp_)
     int count_ = 1;       // PixelCount(spp_), set by UpdateIndex
     uint32_t index_ = 0;  // sampleIndex_ % count_
+    static constexpr int kCachedDimensions = 64;
+    uint64_t cachedPixelHash_ = 0;             // the pixel hash the cache belongs to
+    mutable uint64_t cachedDimensions_ = 0;    // bit d: dimensionHash_[d] is valid
+    mutable uint64_t dimensionHash_[kCachedDimensions] = {};
 };
 
 // ---- zsobol -------------------------------------------------------------------------------
