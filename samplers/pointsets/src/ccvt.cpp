@@ -432,9 +432,9 @@ void Redraw(Sample* b, size_t c, float fx, float fy, uint64_t state, double cols
 // enough are kept), and the surplus is dropped at random (seeded), leaving exactly n c: those
 // outside D in *free, those inside D near fixed point i in (*owned)[i].
 bool RestrictedSamples(const std::vector<Point2d>& sites, size_t fixedCount,
-                       const DisallowedRegion& region, size_t c, uint64_t seed, size_t* m,
-                       std::vector<Sample>* free, std::vector<std::vector<Sample>>* owned,
-                       std::string* error) {
+                       const DisallowedRegion& region, size_t c, uint64_t seed, double density,
+                       size_t* m, std::vector<Sample>* free,
+                       std::vector<std::vector<Sample>>* owned, std::string* error) {
     size_t n = sites.size(), need = n * c;
     std::vector<Point2d> fixedSites(sites.begin(), sites.begin() + fixedCount);
     detail::TorusGrid grid(fixedSites, std::max(1, int(std::sqrt(double(fixedCount) / 2))));
@@ -448,6 +448,41 @@ bool RestrictedSamples(const std::vector<Point2d>& sites, size_t fixedCount,
     std::vector<Candidate> cand;
     std::vector<Sample> outside;
     size_t draw = need;
+    if (density > 0) {
+        // A given density (CcvtOptions::sampleDensity): the jittered samples at density c per
+        // point, all of those outside D kept, and of D's samples within reach of a fixed
+        // point the nearest to their fixed point (one distance threshold for all), as many
+        // as make n c in all. Every capacity cell then covers the area of one point at that
+        // density, however many movable points the allowed area holds.
+        std::vector<Point2d> jitter = JitteredPoints(size_t(std::llround(density * double(c))), seed);
+        for (size_t k = 0; k < jitter.size(); ++k) {
+            float x = float(jitter[k].x), y = float(jitter[k].y);
+            Sample p{x < 1.0f ? x : 0.0f, y < 1.0f ? y : 0.0f};
+            if (!region.Contains({p.x, p.y})) {
+                outside.push_back(p);
+                continue;
+            }
+            double d2;
+            int f = fixedCount > 0 ? grid.Nearest({p.x, p.y}, -1, &d2) : -1;
+            if (f >= 0 && d2 <= reach2) cand.push_back({uint32_t(f), d2, k, p});
+        }
+        if (outside.size() <= need && outside.size() + cand.size() >= need) {
+            std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
+                if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
+                return a.order < b.order;
+            });
+            cand.resize(need - outside.size());
+            *m = jitter.size();
+            *free = std::move(outside);
+            owned->assign(n, {});
+            for (const Candidate& q : cand) (*owned)[q.site].push_back(q.p);
+            return true;
+        }
+        // Too few (or too many) samples at that density: spread n c over the represented
+        // area as below.
+        cand.clear();
+        outside.clear();
+    }
     for (int attempt = 0;; ++attempt) {
         cand.clear();
         outside.clear();
@@ -565,8 +600,8 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         }
     } else {
         std::vector<std::vector<Sample>> owned;
-        if (!RestrictedSamples(sites, fixedCount, *region, c, options.seed, &m, &samples, &owned,
-                               error))
+        if (!RestrictedSamples(sites, fixedCount, *region, c, options.seed, options.sampleDensity,
+                               &m, &samples, &owned, error))
             return false;
         // The tessellation is built for all sites: any site may own any sample.
         for (size_t i = 0; i < fixedCount; ++i)

@@ -74,12 +74,13 @@ ConvexPolygon RectPolygon(Point2d lo, Point2d hi, double scale) {
     return DisallowedRegion::Rectangle({lo.x * scale, lo.y * scale}, {hi.x * scale, hi.y * scale});
 }
 
-ConvexPolygon HorizontalEdgePolygon(Point2d a, double d, double scale) {
-    const double h = HalfWidth(d);
+// The edge rectangle, `grow` longer at both ends (into the octagons).
+ConvexPolygon HorizontalEdgePolygon(Point2d a, double d, double scale, double grow = 0) {
+    const double h = HalfWidth(d) - grow;
     return RectPolygon({a.x + h, a.y - d / 2}, {a.x + 1 - h, a.y + d / 2}, scale);
 }
-ConvexPolygon VerticalEdgePolygon(Point2d a, double d, double scale) {
-    const double h = HalfWidth(d);
+ConvexPolygon VerticalEdgePolygon(Point2d a, double d, double scale, double grow = 0) {
+    const double h = HalfWidth(d) - grow;
     return RectPolygon({a.x - d / 2, a.y + h}, {a.x + d / 2, a.y + 1 - h}, scale);
 }
 
@@ -90,8 +91,11 @@ struct Optimization {
 };
 
 // Optimises points on a torus of side L (tile units); the first `fixed` stay put.
+// `tileDensity`: CCVT samples at the density nt per tile (tile interiors, CcvtOptions::
+// sampleDensity); otherwise spread over the area the points represent.
 bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixed, double L,
-              const DisallowedRegion* region, uint64_t seed, std::string* error) {
+              const DisallowedRegion* region, uint64_t seed, std::string* error,
+              bool tileDensity = false) {
     const double s = 1.0 / L;
     for (Point2d& p : points) p = {p.x * s, p.y * s};
     bool ok;
@@ -119,6 +123,7 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
         }
         o.fixedCount = fixed;
         o.disallowed = region;
+        if (tileDensity) o.sampleDensity = L * L * opt.pointsPerTile;
         ok = CapacityConstrainedOptimize(points, o, nullptr, error);
     }
     for (Point2d& p : points) p = {p.x * L, p.y * L};
@@ -245,7 +250,12 @@ class Builder {
         auto edge = [&](bool horizontal, int a, int b, Point2d c) {
             const auto& e = (horizontal ? frame_.horizontal : frame_.vertical)[size_t(a * C_ + b)];
             for (const Point2d& o : e) pts.push_back({c.x + o.x, c.y + o.y});
-            polys.push_back(horizontal ? HorizontalEdgePolygon(c, d_, s) : VerticalEdgePolygon(c, d_, s));
+            // CCVT: the rectangle reaches d/4 into both octagons, so the region has no crack
+            // where the two open polygons meet (a moved site was once left exactly on it:
+            // outside both, inside the frame). FPO keeps the plain rectangle (its shipped bits).
+            const double grow = opt_.method == TileSetMethod::Ccvt ? d_ / 4 : 0;
+            polys.push_back(horizontal ? HorizontalEdgePolygon(c, d_, s, grow)
+                                       : VerticalEdgePolygon(c, d_, s, grow));
         };
         edge(true, cc.sw(), cc.se(), O);
         edge(true, cc.nw(), cc.ne(), {O.x, O.y + 1});
@@ -294,7 +304,7 @@ class Builder {
                 const Point2d p{O.x + tiling::ToUnitDouble(rng.Next()), O.y + tiling::ToUnitDouble(rng.Next())};
                 if (!region.Contains({p.x * s, p.y * s})) trial.push_back(p);
             }
-            if (!Optimize(opt_, trial, fixed, L, &region, trialSeed + 1, error))
+            if (!Optimize(opt_, trial, fixed, L, &region, trialSeed + 1, error, true))
                 return Fail("tile " + std::to_string(index), error);
             const double score = restarts > 1 ? ClosestInteriorPair(trial, frameCount, fixed) : 0;
             if (score > bestScore) {
@@ -310,7 +320,7 @@ class Builder {
             // coordinates, that point can land a rounding error inside the frame here, so the
             // frame is tested shrunk by a relative 1e-9.
             if (!(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1) || InTileFrame(p, d_ * (1 - 1e-9)))
-                return Fail("tile " + std::to_string(index) + ": an interior point left the interior",
+                return Fail("tile " + std::to_string(index) + ": an interior point left the interior (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") inD " + std::to_string(region.Contains({pts[k].x * s, pts[k].y * s})),
                             error);
             local.push_back(p);
         }

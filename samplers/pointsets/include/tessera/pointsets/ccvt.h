@@ -89,6 +89,14 @@ struct CcvtOptions {
     // Improved step: moved sites keep at least this distance (relative to dmax) from every
     // fixed site; a step into that disc is pushed out radially (0: off).
     double fixedClearance = 0.7;
+    // Restricted runs with a region: the density (points per unit area of the torus) the
+    // samples stand for. 0: the n c samples are spread over the area the points represent, so
+    // a site's capacity cell covers that area over n (too small when the allowed area holds
+    // more movable points than its share, too large when fewer). > 0: the samples are drawn
+    // at this density times c, all outside D are kept and of D's (within reach of a fixed
+    // point) those nearest to their fixed point, as many as make n c: every capacity cell
+    // covers 1 / density (falls back to 0's rule when the draw cannot make n c).
+    double sampleDensity = 0;
 };
 
 struct CcvtIterationStats {
