@@ -1048,6 +1048,102 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         }
     }
     res.iterations = it;
+    if (region && options.restrictedStep == CcvtRestrictedStep::Improved &&
+        options.sampleDensity > 0 && options.areaPolishSteps > 0 && fixedCount < n) {
+        // Area polish (CcvtOptions::areaPolishSteps): gradient steps on the movable sites'
+        // ordinary Voronoi areas, F = sum over movable i of (A_i - 1/density)^2. Moving x_j
+        // by dx changes a neighbour k's area by -l_kj (m_kj - x_j) . dx / d_kj (l_kj, m_kj:
+        // length and midpoint of their Voronoi edge, d_kj = |x_k - x_j|) and its own by the
+        // negative sum. A step is the gradient scaled so that the largest move is `step`
+        // dmax, halved until F falls without the closest pair of a movable site falling below
+        // min(before, clearance); a moved site that would enter D or a fixed site's disc stays.
+        const double a = 1.0 / options.sampleDensity;
+        const double minClear = clearance > 0 ? clearance : 0.5 * restrictedDmax;
+        std::vector<double> area(n);
+        std::vector<Point2d> grad(n);
+        std::vector<detail::StarTriangle> tris;
+        auto measure = [&](const std::vector<Point2d>& x, bool withGrad, double* F, double* closest) -> bool {
+            if (!dt.Build(x, error)) return false;
+            std::vector<Point2d> cc;
+            for (size_t i = 0; i < n; ++i) {
+                dt.IncidentTriangles(int(i), &tris);
+                cc.resize(tris.size());
+                double a2 = 0;
+                for (size_t t = 0; t < tris.size(); ++t) {
+                    double r2;
+                    detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
+                }
+                for (size_t t = 0; t < tris.size(); ++t) {
+                    const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
+                    a2 += p.x * q.y - q.x * p.y;
+                }
+                area[i] = 0.5 * a2;
+            }
+            double f = 0;
+            for (size_t i = fixedCount; i < n; ++i) f += (area[i] - a) * (area[i] - a);
+            *F = f;
+            std::vector<double> local = LocalMindists(x);
+            double mn = 1e300;
+            for (size_t i = fixedCount; i < n; ++i) mn = std::min(mn, local[i]);
+            *closest = mn;
+            if (!withGrad) return true;
+            for (size_t j = fixedCount; j < n; ++j) {
+                dt.IncidentTriangles(int(j), &tris);
+                cc.resize(tris.size());
+                for (size_t t = 0; t < tris.size(); ++t) {
+                    double r2;
+                    detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
+                }
+                Point2d g{0, 0};
+                const Point2d xj = tris.empty() ? x[j] : tris[0].p[0];
+                for (size_t t = 0; t < tris.size(); ++t) {
+                    // The Voronoi edge between j and corner 2 of triangle t joins the
+                    // circumcentres of t and the next triangle.
+                    const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
+                    const int k = tris[t].index[2];
+                    const Point2d xk = tris[t].p[2];
+                    const double l = std::hypot(q.x - p.x, q.y - p.y);
+                    const double dkj = std::hypot(xk.x - xj.x, xk.y - xj.y);
+                    if (!(dkj > 0)) continue;
+                    const Point2d mid{0.5 * (p.x + q.x) - xj.x, 0.5 * (p.y + q.y) - xj.y};
+                    double w = area[j] - a;
+                    if (size_t(k) >= fixedCount) w -= area[size_t(k)] - a;
+                    g.x += 2 * l / dkj * mid.x * w, g.y += 2 * l / dkj * mid.y * w;
+                }
+                grad[j] = g;
+            }
+            return true;
+        };
+        double F, closest;
+        if (!measure(sites, true, &F, &closest)) return false;
+        std::vector<Point2d> trial;
+        for (int step = 0; step < options.areaPolishSteps; ++step) {
+            double gmax = 0;
+            for (size_t j = fixedCount; j < n; ++j) gmax = std::max(gmax, std::hypot(grad[j].x, grad[j].y));
+            if (!(gmax > 0)) break;
+            double eta = options.areaPolishMove * restrictedDmax / gmax;
+            bool accepted = false;
+            for (int halving = 0; halving < 8 && !accepted; ++halving, eta *= 0.5) {
+                trial = sites;
+                for (size_t j = fixedCount; j < n; ++j) {
+                    Point2d z{sites[j].x - eta * grad[j].x, sites[j].y - eta * grad[j].y};
+                    if (region->Contains(z) || clearOf(z) < clearance) continue;
+                    trial[j] = detail::Wrap(z);
+                }
+                double F2, closest2;
+                if (!measure(trial, false, &F2, &closest2)) return false;
+                if (F2 < F && closest2 >= std::min(closest, minClear)) {
+                    sites = trial;
+                    accepted = true;
+                }
+            }
+            if (!accepted) break;
+            if (!measure(sites, true, &F, &closest)) return false;
+        }
+        if (!res.history.empty())
+            RestrictedMindists(sites, fixedCount, restrictedDmax, &res.history.back().mindist,
+                               &res.history.back().avgMindist);
+    }
     if (!res.history.empty()) {
         res.mindist = res.history.back().mindist;
         res.avgMindist = res.history.back().avgMindist;

@@ -91,8 +91,9 @@ struct Optimization {
 };
 
 // Optimises points on a torus of side L (tile units); the first `fixed` stay put.
-// `tileDensity`: CCVT samples at the density nt per tile (tile interiors, CcvtOptions::
-// sampleDensity); otherwise spread over the area the points represent.
+// `tileDensity` (tile interiors): CCVT samples at the density nt per tile (CcvtOptions::
+// sampleDensity; otherwise spread over the area the points represent) and, with the improved
+// step, the area polish.
 bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixed, double L,
               const DisallowedRegion* region, uint64_t seed, std::string* error,
               bool tileDensity = false) {
@@ -124,6 +125,8 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
         o.fixedCount = fixed;
         o.disallowed = region;
         if (tileDensity) o.sampleDensity = L * L * opt.pointsPerTile;
+        // The improved step polishes the interior's Voronoi areas (ccvt.h, areaPolishSteps).
+        if (tileDensity && !opt.options->ccvtThesisStep) o.areaPolishSteps = 20;
         ok = CapacityConstrainedOptimize(points, o, nullptr, error);
     }
     for (Point2d& p : points) p = {p.x * L, p.y * L};

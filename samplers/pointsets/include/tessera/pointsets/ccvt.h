@@ -97,6 +97,14 @@ struct CcvtOptions {
     // point) those nearest to their fixed point, as many as make n c: every capacity cell
     // covers 1 / density (falls back to 0's rule when the draw cannot make n c).
     double sampleDensity = 0;
+    // Improved step with a sampleDensity: after the iterations, up to this many gradient
+    // steps that bring the movable sites' ordinary Voronoi areas towards 1 / sampleDensity
+    // (what E' measures; fixed sites' capacity cells need not be their Voronoi cells, so a
+    // converged restricted tessellation leaves the cells next to them off by 10-15%). Each
+    // step moves a site by at most areaPolishMove dmax and never lets the closest pair of a
+    // movable site fall below the clearance (0: off).
+    int areaPolishSteps = 0;
+    double areaPolishMove = 0.05;
 };
 
 struct CcvtIterationStats {
