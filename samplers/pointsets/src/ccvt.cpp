@@ -1059,6 +1059,7 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
         // min(before, clearance); a moved site that would enter D or a fixed site's disc stays.
         const double a = 1.0 / options.sampleDensity;
         const double minClear = clearance > 0 ? clearance : 0.5 * restrictedDmax;
+        const double mu = options.areaPolishSpacing, r0 = options.areaPolishRadius * restrictedDmax;
         std::vector<double> area(n);
         std::vector<Point2d> grad(n);
         std::vector<detail::StarTriangle> tris;
@@ -1081,6 +1082,16 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             }
             double f = 0;
             for (size_t i = fixedCount; i < n; ++i) f += (area[i] - a) * (area[i] - a);
+            // Spacing term: mu a^2 ((r0 - d) / r0)^2 for every Delaunay pair closer than r0 that
+            // holds a movable site (once per pair).
+            for (size_t j = fixedCount; j < n && mu > 0; ++j) {
+                dt.Neighbours(int(j), &idx, &pos);
+                for (size_t q = 0; q < idx.size(); ++q) {
+                    if (size_t(idx[q]) >= fixedCount && size_t(idx[q]) < j) continue;
+                    const double dd = std::hypot(pos[q].x - x[j].x, pos[q].y - x[j].y);
+                    if (dd < r0) f += mu * a * a * (r0 - dd) * (r0 - dd) / (r0 * r0);
+                }
+            }
             *F = f;
             std::vector<double> local = LocalMindists(x);
             double mn = 1e300;
@@ -1109,6 +1120,17 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                     double w = area[j] - a;
                     if (size_t(k) >= fixedCount) w -= area[size_t(k)] - a;
                     g.x += 2 * l / dkj * mid.x * w, g.y += 2 * l / dkj * mid.y * w;
+                }
+                if (mu > 0) {
+                    dt.Neighbours(int(j), &idx, &pos);
+                    const Point2d xj2 = x[j];
+                    for (size_t q = 0; q < idx.size(); ++q) {
+                        const double dx = xj2.x - pos[q].x, dy = xj2.y - pos[q].y;
+                        const double dd = std::hypot(dx, dy);
+                        if (!(dd < r0) || !(dd > 0)) continue;
+                        const double k = -mu * a * a * 2 * (r0 - dd) / (r0 * r0) / dd;
+                        g.x += k * dx, g.y += k * dy;
+                    }
                 }
                 grad[j] = g;
             }

@@ -125,8 +125,15 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
         o.fixedCount = fixed;
         o.disallowed = region;
         if (tileDensity) o.sampleDensity = L * L * opt.pointsPerTile;
-        // The improved step polishes the interior's Voronoi areas (ccvt.h, areaPolishSteps).
-        if (tileDensity && !opt.options->ccvtThesisStep) o.areaPolishSteps = 20;
+        // The improved step polishes the interior's Voronoi areas and spacing (ccvt.h,
+        // areaPolishSteps).
+        if (tileDensity && !opt.options->ccvtThesisStep) {
+            // 40 steps with the spacing term 3 (docs/tilesets.md, Table 4.2: at C = 2, nt = 16,
+            // seeds 1-3, spacing 0 gives E' 7.3e-3 and mean mindist 0.77; 1: 5.9e-3, 0.84;
+            // 3: 6.5e-3, 0.851 (the thesis: 7.34e-3, 0.849)).
+            o.areaPolishSteps = 40;
+            o.areaPolishSpacing = 3;
+        }
         ok = CapacityConstrainedOptimize(points, o, nullptr, error);
     }
     for (Point2d& p : points) p = {p.x * L, p.y * L};

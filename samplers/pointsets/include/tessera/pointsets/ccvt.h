@@ -98,13 +98,19 @@ struct CcvtOptions {
     // covers 1 / density (falls back to 0's rule when the draw cannot make n c).
     double sampleDensity = 0;
     // Improved step with a sampleDensity: after the iterations, up to this many gradient
-    // steps that bring the movable sites' ordinary Voronoi areas towards 1 / sampleDensity
-    // (what E' measures; fixed sites' capacity cells need not be their Voronoi cells, so a
-    // converged restricted tessellation leaves the cells next to them off by 10-15%). Each
-    // step moves a site by at most areaPolishMove dmax and never lets the closest pair of a
-    // movable site fall below the clearance (0: off).
+    // steps on F = sum over movable i of (A_i - 1/density)^2 (A_i: ordinary Voronoi areas, what
+    // E' measures) plus the spacing term below. Fixed sites' capacity cells need not be their
+    // Voronoi cells (their weights are free), so a converged restricted tessellation leaves the
+    // cells next to them 10-15% off and pulls movable sites up to the clearance. A step moves
+    // a site by at most areaPolishMove dmax, is halved until F falls, never lets the closest
+    // pair of a movable site fall below min(before, clearance), and a site that would enter D
+    // or a fixed site's disc stays (0: off; the tile builder: 40 steps, spacing 3).
     int areaPolishSteps = 0;
     double areaPolishMove = 0.05;
+    // Spacing term: areaPolishSpacing / density^2 ((r0 - d) / r0)^2 for every Delaunay pair
+    // holding a movable site closer than r0 = areaPolishRadius dmax.
+    double areaPolishSpacing = 0;
+    double areaPolishRadius = 0.9;
 };
 
 struct CcvtIterationStats {
