@@ -13,6 +13,7 @@
 #include "tessera/pointsets/tile_set_builder.h"
 #include "tessera/pointsets/tile_set_metrics.h"
 #include "tessera/tiling/corner_tile.h"
+#include "tessera/tiling/packing.h"
 
 using namespace tessera;
 using namespace tessera::pointsets;
@@ -231,6 +232,32 @@ TEST(ShippedTileSets, PackingMetricsAndPartitionQuality) {
             EXPECT_GT(sum / count, 0.70) << name << " K=" << K;
             EXPECT_GT(sum / count, naive / count) << name << " K=" << K;
         }
+    }
+}
+
+TEST(ShippedTileSets, CcvtC2PackingsMeetTable42) {
+    // Table 4.2's targets on the shipped CCVT sets (seed 1, improved step): E' at most the
+    // thesis's, mean mindist at least the thesis's, deltaX at least 0.60 (the aim).
+    // Before the interiors' samples were drawn at the tile density and polished, nt = 16 had
+    // E' 18.1e-3 and mean mindist 0.798 (docs/tilesets.md).
+    struct Row {
+        int nt;
+        double energy, avgMindist;  // the thesis's
+    };
+    tiling::Packing packing;
+    std::string error;
+    ASSERT_TRUE(tiling::ReadPacking(std::string(TESSERA_DATA_DIR) + "/packings/complete_c2.txt", &packing, &error))
+        << error;
+    for (const Row& r : {Row{16, 7.34e-3, 0.849}, Row{64, 6.00e-3, 0.863}, Row{256, 4.02e-3, 0.876}}) {
+        const PointTileSet set = ReadShipped("ccvt-c2-complete-nt" + std::to_string(r.nt) + ".tset");
+        std::vector<samplers::Point2d> pts;
+        int side = 0;
+        ASSERT_TRUE(PackingPoints(set, packing, &pts, &side, &error)) << error;
+        PointSetStats stats;
+        ASSERT_TRUE(ComputeStats(pts, &stats, &error)) << error;
+        EXPECT_LE(stats.energy, r.energy) << "nt " << r.nt;
+        EXPECT_GE(stats.avgMindist, r.avgMindist) << "nt " << r.nt;
+        EXPECT_GE(stats.mindist, 0.60) << "nt " << r.nt;
     }
 }
 
