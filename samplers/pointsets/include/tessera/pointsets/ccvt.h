@@ -48,7 +48,8 @@ namespace tessera::pointsets {
 //    distances are kept by the capacity constraint itself. Measured on tile interiors
 //    (docs/pointset-optimizers.md, 10 seeds): deltaX 0.705 (worst 0.697) instead of 0.501
 //    (worst 0.388), E' 4.79e-3 instead of 5.06e-3. (Pinning D's samples to the fixed points
-//    was tried too: no gain in deltaX without the discs, and E' grew by 10-30%.)
+//    was tried too: no gain in deltaX without the discs, and E' grew by 10-30%.) With a
+//    sampleDensity (the tile builder's interiors) it ends with the area polish below.
 enum class CcvtRestrictedStep { Thesis, Improved };
 
 // How the pair exchanges of a sweep are ordered. Both are deterministic whatever the thread
