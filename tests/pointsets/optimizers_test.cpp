@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <tbb/task_arena.h>
 
@@ -247,6 +248,43 @@ TEST(Ccvt, RestrictedTileFrameKeepsTheGlobalMindist) {
     double refMin, refAvg;
     Mindists(reference, &refMin, &refAvg);
     EXPECT_GE(whole[1], std::min(refMin, 0.6));
+}
+
+TEST(Ccvt, RestrictedAreaPolishEqualisesTheCellsNextToTheFrame) {
+    // Fixed sites' capacity cells need not be their Voronoi cells, so a converged restricted
+    // tessellation leaves the movable cells next to the frame 10-15% off (docs/tilesets.md,
+    // Table 4.2). The polish (with the tile builder's settings) lowers E' of the whole set and
+    // keeps the spacing and the region.
+    auto reference = RandomPoints(256, 31);
+    CcvtOptions ro;
+    ro.samplesPerSite = 256;
+    ro.maxIterations = 40;
+    std::string e;
+    ASSERT_TRUE(CapacityConstrainedOptimize(reference, ro, nullptr, &e)) << e;
+    TileFrame t = MakeTileFrame(reference, 0.75, 32);
+    PointSetStats stats[2];
+    double movable[2];
+    for (int polish = 0; polish < 2; ++polish) {
+        auto p = t.points;
+        CcvtOptions o = ro;
+        o.fixedCount = t.fixed;
+        o.disallowed = &t.region;
+        o.sampleDensity = double(reference.size());
+        o.areaPolishSteps = polish ? 40 : 0;
+        o.areaPolishSpacing = 3;
+        CcvtResult r;
+        ASSERT_TRUE(CapacityConstrainedOptimize(p, o, &r, &e)) << e;
+        for (size_t i = 0; i < t.fixed; ++i) EXPECT_EQ(p[i], t.points[i]);
+        for (size_t i = t.fixed; i < p.size(); ++i) EXPECT_FALSE(t.region.Contains(p[i])) << i;
+        ASSERT_TRUE(ComputeStats(p, &stats[polish], &e)) << e;
+        movable[polish] = r.mindist;
+    }
+    std::printf("E' %.3e -> %.3e, mean mindist %.4f -> %.4f, movable deltaX %.4f -> %.4f\n",
+                stats[0].energy, stats[1].energy, stats[0].avgMindist, stats[1].avgMindist,
+                movable[0], movable[1]);
+    EXPECT_LT(stats[1].energy, 0.5 * stats[0].energy);  // measured 5.30e-3 -> 1.79e-3
+    EXPECT_GT(stats[1].avgMindist, 0.87);  // 0.847 -> 0.894
+    EXPECT_GE(movable[1], std::min(movable[0], 0.7) - 1e-9);
 }
 
 TEST(Ccvt, RestrictedRefusesARegionThatLeavesTooLittleArea) {
