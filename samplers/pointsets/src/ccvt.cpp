@@ -1149,8 +1149,6 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
                 trial = sites;
                 for (size_t j = fixedCount; j < n; ++j) {
                     Point2d z{sites[j].x - eta * grad[j].x, sites[j].y - eta * grad[j].y};
-                    // Into a fixed site's disc: pushed out as the improved step does.
-                    if (!region->Contains(z) && clearOf(z) < clearance) z = KeepClear(z, sites[j]);
                     if (region->Contains(z) || clearOf(z) < clearance) continue;
                     trial[j] = detail::Wrap(z);
                 }
