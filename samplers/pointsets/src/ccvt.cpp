@@ -647,7 +647,12 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     });
 
     double dmax = MaxMindist(n);
-    double restrictedDmax = RestrictedMaxMindist(sites, fixedCount, region);
+    // With a sampleDensity the points stand for that density (the tile builder: nt per
+    // tile), not for the movable count over the allowed area, which follows the interior's
+    // point count.
+    double restrictedDmax = region && options.sampleDensity > 0
+                                ? std::sqrt(2.0 / (std::sqrt(3.0) * options.sampleDensity))
+                                : RestrictedMaxMindist(sites, fixedCount, region);
     // Improved step: a moved site keeps `clearance` from every fixed site (pushed radially
     // out of the discs; if that would enter D or another disc, it stays where it was).
     std::vector<Point2d> fixedSites(sites.begin(), sites.begin() + fixedCount);
@@ -1161,6 +1166,38 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
             }
             if (!accepted) break;
             if (!measure(sites, true, &F, &closest)) return false;
+        }
+        // Closest-pair repair: a movable site nearer than the clearance to another site (two
+        // sites pushed out of the same disc can land side by side) moves to the circumcentre
+        // of one of its Delaunay triangles outside D and the fixed sites' discs that is
+        // farthest from every other site, if that is farther than its nearest neighbour now.
+        for (int round = 0; round < 8; ++round) {
+            std::vector<double> local = LocalMindists(sites);
+            size_t worst = n;
+            for (size_t j = fixedCount; j < n; ++j)
+                if (local[j] < minClear && (worst == n || local[j] < local[worst])) worst = j;
+            if (worst == n) break;
+            if (!dt.Build(sites, error)) return false;
+            dt.IncidentTriangles(int(worst), &tris);
+            auto nearestOther = [&](Point2d q) {
+                double best = 1e300;
+                for (size_t k = 0; k < n; ++k)
+                    if (k != worst) best = std::min(best, detail::TorusDistance2(q, sites[k]));
+                return std::sqrt(best);
+            };
+            Point2d bestAt = sites[worst];
+            double bestDist = local[worst];
+            for (const auto& t : tris) {
+                Point2d q;
+                double r2;
+                if (!detail::Circumcircle(t.p[0], t.p[1], t.p[2], &q, &r2)) continue;
+                q = detail::Wrap(q);
+                if (region->Contains(q) || clearOf(q) < clearance) continue;
+                const double dist = nearestOther(q);
+                if (dist > bestDist) bestDist = dist, bestAt = q;
+            }
+            if (bestAt == sites[worst]) break;
+            sites[worst] = bestAt;
         }
         if (!res.history.empty())
             RestrictedMindists(sites, fixedCount, restrictedDmax, &res.history.back().mindist,
