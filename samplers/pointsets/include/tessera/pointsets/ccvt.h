@@ -96,7 +96,8 @@ struct CcvtOptions {
     // more movable points than its share, too large when fewer). > 0: the samples are drawn
     // at this density times c, all outside D are kept and of D's (within reach of a fixed
     // point) those nearest to their fixed point, as many as make n c: every capacity cell
-    // covers 1 / density (falls back to 0's rule when the draw cannot make n c).
+    // covers 1 / density (falls back to 0's rule when the draw cannot make n c). dmax of the
+    // restricted run (clearance, polish, reported mindists) is then that density's.
     double sampleDensity = 0;
     // Improved step with a sampleDensity: after the iterations, up to this many gradient
     // steps on F = sum over movable i of (A_i - 1/density)^2 (A_i: ordinary Voronoi areas, what
@@ -105,7 +106,10 @@ struct CcvtOptions {
     // cells next to them 10-15% off and pulls movable sites up to the clearance. A step moves
     // a site by at most areaPolishMove dmax, is halved until F falls, never lets the closest
     // pair of a movable site fall below min(before, clearance), and a site that would enter D
-    // or a fixed site's disc stays (0: off; the tile builder: 40 steps, spacing 3).
+    // or a fixed site's disc stays (0: off; the tile builder: 40 steps, spacing 3). Then a
+    // movable site nearer than the clearance to another site moves to the circumcentre of one
+    // of its Delaunay triangles (outside D and the discs) farthest from all others, if that
+    // is farther (up to 8 such moves).
     int areaPolishSteps = 0;
     double areaPolishMove = 0.05;
     // Spacing term: areaPolishSpacing / density^2 ((r0 - d) / r0)^2 for every Delaunay pair
