@@ -130,7 +130,8 @@ bool Optimize(const Optimization& opt, std::vector<Point2d>& points, size_t fixe
         if (tileDensity && !opt.options->ccvtThesisStep) {
             // 40 steps with the spacing term 3 (docs/tilesets.md, Table 4.2: at C = 2, nt = 16,
             // seeds 1-3, spacing 0 gives E' 7.3e-3 and mean mindist 0.77; 1: 5.9e-3, 0.84;
-            // 3: 6.5e-3, 0.851 (the thesis: 7.34e-3, 0.849)).
+            // 3: 6.5e-3, 0.851, measured before the repair and the density dmax; the thesis:
+            // 7.34e-3, 0.849).
             o.areaPolishSteps = 40;
             o.areaPolishSpacing = 3;
         }
