@@ -48,7 +48,8 @@ namespace tessera::pointsets {
 //    distances are kept by the capacity constraint itself. Measured on tile interiors
 //    (docs/pointset-optimizers.md, 10 seeds): deltaX 0.705 (worst 0.697) instead of 0.501
 //    (worst 0.388), E' 4.79e-3 instead of 5.06e-3. (Pinning D's samples to the fixed points
-//    was tried too: no gain in deltaX without the discs, and E' grew by 10-30%.)
+//    was tried too: no gain in deltaX without the discs, and E' grew by 10-30%.) With a
+//    sampleDensity (the tile builder's interiors) it ends with the area polish below.
 enum class CcvtRestrictedStep { Thesis, Improved };
 
 // How the pair exchanges of a sweep are ordered. Both are deterministic whatever the thread
@@ -89,6 +90,32 @@ struct CcvtOptions {
     // Improved step: moved sites keep at least this distance (relative to dmax) from every
     // fixed site; a step into that disc is pushed out radially (0: off).
     double fixedClearance = 0.7;
+    // Restricted runs with a region: the density (points per unit area of the torus) the
+    // samples stand for. 0: the n c samples are spread over the area the points represent, so
+    // a site's capacity cell covers that area over n (too small when the allowed area holds
+    // more movable points than its share, too large when fewer). > 0: the samples are drawn
+    // at this density times c, all outside D are kept and of D's (within reach of a fixed
+    // point) those nearest to their fixed point, as many as make n c: every capacity cell
+    // covers 1 / density (falls back to 0's rule when the draw cannot make n c). dmax of the
+    // restricted run (clearance, polish, reported mindists) is then that density's.
+    double sampleDensity = 0;
+    // Improved step with a sampleDensity: after the iterations, up to this many gradient
+    // steps on F = sum over movable i of (A_i - 1/density)^2 (A_i: ordinary Voronoi areas, what
+    // E' measures) plus the spacing term below. Fixed sites' capacity cells need not be their
+    // Voronoi cells (their weights are free), so a converged restricted tessellation leaves the
+    // cells next to them 10-15% off and pulls movable sites up to the clearance. A step moves
+    // a site by at most areaPolishMove dmax, is halved until F falls, never lets the closest
+    // pair of a movable site fall below min(before, clearance), and a site that would enter D
+    // or a fixed site's disc stays (0: off; the tile builder: 40 steps, spacing 3). Then a
+    // movable site nearer than the clearance to another site moves to the circumcentre of one
+    // of its Delaunay triangles (outside D and the discs) farthest from all others, if that
+    // is farther (up to 8 such moves).
+    int areaPolishSteps = 0;
+    double areaPolishMove = 0.05;
+    // Spacing term: areaPolishSpacing / density^2 ((r0 - d) / r0)^2 for every Delaunay pair
+    // holding a movable site closer than r0 = areaPolishRadius dmax.
+    double areaPolishSpacing = 0;
+    double areaPolishRadius = 0.9;
 };
 
 struct CcvtIterationStats {
