@@ -331,7 +331,7 @@ class Builder {
             // coordinates, that point can land a rounding error inside the frame here, so the
             // frame is tested shrunk by a relative 1e-9.
             if (!(p.x > 0 && p.x < 1 && p.y > 0 && p.y < 1) || InTileFrame(p, d_ * (1 - 1e-9)))
-                return Fail("tile " + std::to_string(index) + ": an interior point left the interior (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ") inD " + std::to_string(region.Contains({pts[k].x * s, pts[k].y * s})),
+                return Fail("tile " + std::to_string(index) + ": an interior point left the interior",
                             error);
             local.push_back(p);
         }
