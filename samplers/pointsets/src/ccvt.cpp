@@ -448,13 +448,11 @@ bool RestrictedSamples(const std::vector<Point2d>& sites, size_t fixedCount,
     std::vector<Candidate> cand;
     std::vector<Sample> outside;
     size_t draw = need;
-    if (density > 0) {
-        // A given density (CcvtOptions::sampleDensity): the jittered samples at density c per
-        // point, all of those outside D kept, and of D's samples within reach of a fixed
-        // point the nearest to their fixed point (one distance threshold for all), as many
-        // as make n c in all. Every capacity cell then covers the area of one point at that
-        // density, however many movable points the allowed area holds.
-        std::vector<Point2d> jitter = JitteredPoints(size_t(std::llround(density * double(c))), seed);
+    // Samples outside D are free; of D's, those within reach of a fixed point are candidates
+    // for it.
+    auto classify = [&](const std::vector<Point2d>& jitter) {
+        cand.clear();
+        outside.clear();
         for (size_t k = 0; k < jitter.size(); ++k) {
             float x = float(jitter[k].x), y = float(jitter[k].y);
             Sample p{x < 1.0f ? x : 0.0f, y < 1.0f ? y : 0.0f};
@@ -466,6 +464,15 @@ bool RestrictedSamples(const std::vector<Point2d>& sites, size_t fixedCount,
             int f = fixedCount > 0 ? grid.Nearest({p.x, p.y}, -1, &d2) : -1;
             if (f >= 0 && d2 <= reach2) cand.push_back({uint32_t(f), d2, k, p});
         }
+    };
+    if (density > 0) {
+        // A given density (CcvtOptions::sampleDensity): the jittered samples at density c per
+        // point, all of those outside D kept, and of D's samples within reach of a fixed
+        // point the nearest to their fixed point (one distance threshold for all), as many
+        // as make n c in all. Every capacity cell then covers the area of one point at that
+        // density, however many movable points the allowed area holds.
+        std::vector<Point2d> jitter = JitteredPoints(size_t(std::llround(density * double(c))), seed);
+        classify(jitter);
         if (outside.size() <= need && outside.size() + cand.size() >= need) {
             std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
                 if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
@@ -480,24 +487,10 @@ bool RestrictedSamples(const std::vector<Point2d>& sites, size_t fixedCount,
         }
         // Too few (or too many) samples at that density: spread n c over the represented
         // area as below.
-        cand.clear();
-        outside.clear();
     }
     for (int attempt = 0;; ++attempt) {
-        cand.clear();
-        outside.clear();
         std::vector<Point2d> jitter = JitteredPoints(draw, seed);
-        for (size_t k = 0; k < jitter.size(); ++k) {
-            float x = float(jitter[k].x), y = float(jitter[k].y);
-            Sample p{x < 1.0f ? x : 0.0f, y < 1.0f ? y : 0.0f};
-            if (!region.Contains({p.x, p.y})) {
-                outside.push_back(p);
-                continue;
-            }
-            double d2;
-            int f = fixedCount > 0 ? grid.Nearest({p.x, p.y}, -1, &d2) : -1;
-            if (f >= 0 && d2 <= reach2) cand.push_back({uint32_t(f), d2, k, p});
-        }
+        classify(jitter);
         std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) {
             if (a.site != b.site) return a.site < b.site;
             if (a.dist2 != b.dist2) return a.dist2 < b.dist2;
