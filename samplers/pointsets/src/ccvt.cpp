@@ -556,6 +556,166 @@ void RestrictedMindists(const std::vector<Point2d>& sites, size_t fixedCount, do
     *avg = sum / double(sites.size() - first) / dmax;
 }
 
+// The improved step's last part, with a sampleDensity (CcvtOptions::areaPolishSteps): the area
+// polish of the movable sites (gradient steps on their Voronoi areas and spacing), then the
+// closest-pair repair. `clearOf(q)`: distance of q to the nearest fixed site, capped at
+// `clearance`.
+template <class ClearOf>
+bool PolishRestrictedAreas(std::vector<Point2d>& sites, size_t fixedCount,
+                           const DisallowedRegion& region, const CcvtOptions& options,
+                           double restrictedDmax, double clearance, const ClearOf& clearOf,
+                           std::string* error) {
+    const size_t n = sites.size();
+    detail::PeriodicDelaunay dt;
+    std::vector<int> idx;
+    std::vector<Point2d> pos;
+    // Area polish (CcvtOptions::areaPolishSteps): gradient steps on the movable sites'
+    // ordinary Voronoi areas, F = sum over movable i of (A_i - 1/density)^2. Moving x_j
+    // by dx changes a neighbour k's area by -l_kj (m_kj - x_j) . dx / d_kj (l_kj, m_kj:
+    // length and midpoint of their Voronoi edge, d_kj = |x_k - x_j|) and its own by the
+    // negative sum. A step is the gradient scaled so that the largest move is `step`
+    // dmax, halved until F falls without the closest pair of a movable site falling below
+    // min(before, clearance); a moved site that would enter D or a fixed site's disc stays.
+    const double a = 1.0 / options.sampleDensity;
+    const double minClear = clearance > 0 ? clearance : 0.5 * restrictedDmax;
+    const double mu = options.areaPolishSpacing, r0 = options.areaPolishRadius * restrictedDmax;
+    std::vector<double> area(n);
+    std::vector<Point2d> grad(n);
+    std::vector<detail::StarTriangle> tris;
+    auto measure = [&](const std::vector<Point2d>& x, bool withGrad, double* F, double* closest) -> bool {
+        if (!dt.Build(x, error)) return false;
+        std::vector<Point2d> cc;
+        for (size_t i = 0; i < n; ++i) {
+            dt.IncidentTriangles(int(i), &tris);
+            cc.resize(tris.size());
+            double a2 = 0;
+            for (size_t t = 0; t < tris.size(); ++t) {
+                double r2;
+                detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
+            }
+            for (size_t t = 0; t < tris.size(); ++t) {
+                const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
+                a2 += p.x * q.y - q.x * p.y;
+            }
+            area[i] = 0.5 * a2;
+        }
+        double f = 0;
+        for (size_t i = fixedCount; i < n; ++i) f += (area[i] - a) * (area[i] - a);
+        // Spacing term: mu a^2 ((r0 - d) / r0)^2 for every Delaunay pair closer than r0 that
+        // holds a movable site (once per pair).
+        for (size_t j = fixedCount; j < n && mu > 0; ++j) {
+            dt.Neighbours(int(j), &idx, &pos);
+            for (size_t q = 0; q < idx.size(); ++q) {
+                if (size_t(idx[q]) >= fixedCount && size_t(idx[q]) < j) continue;
+                const double dd = std::hypot(pos[q].x - x[j].x, pos[q].y - x[j].y);
+                if (dd < r0) f += mu * a * a * (r0 - dd) * (r0 - dd) / (r0 * r0);
+            }
+        }
+        *F = f;
+        std::vector<double> local = LocalMindists(x);
+        double mn = 1e300;
+        for (size_t i = fixedCount; i < n; ++i) mn = std::min(mn, local[i]);
+        *closest = mn;
+        if (!withGrad) return true;
+        for (size_t j = fixedCount; j < n; ++j) {
+            dt.IncidentTriangles(int(j), &tris);
+            cc.resize(tris.size());
+            for (size_t t = 0; t < tris.size(); ++t) {
+                double r2;
+                detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
+            }
+            Point2d g{0, 0};
+            const Point2d xj = tris.empty() ? x[j] : tris[0].p[0];
+            for (size_t t = 0; t < tris.size(); ++t) {
+                // The Voronoi edge between j and corner 2 of triangle t joins the
+                // circumcentres of t and the next triangle.
+                const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
+                const int k = tris[t].index[2];
+                const Point2d xk = tris[t].p[2];
+                const double l = std::hypot(q.x - p.x, q.y - p.y);
+                const double dkj = std::hypot(xk.x - xj.x, xk.y - xj.y);
+                if (!(dkj > 0)) continue;
+                const Point2d mid{0.5 * (p.x + q.x) - xj.x, 0.5 * (p.y + q.y) - xj.y};
+                double w = area[j] - a;
+                if (size_t(k) >= fixedCount) w -= area[size_t(k)] - a;
+                g.x += 2 * l / dkj * mid.x * w, g.y += 2 * l / dkj * mid.y * w;
+            }
+            if (mu > 0) {
+                dt.Neighbours(int(j), &idx, &pos);
+                const Point2d xj2 = x[j];
+                for (size_t q = 0; q < idx.size(); ++q) {
+                    const double dx = xj2.x - pos[q].x, dy = xj2.y - pos[q].y;
+                    const double dd = std::hypot(dx, dy);
+                    if (!(dd < r0) || !(dd > 0)) continue;
+                    const double k = -mu * a * a * 2 * (r0 - dd) / (r0 * r0) / dd;
+                    g.x += k * dx, g.y += k * dy;
+                }
+            }
+            grad[j] = g;
+        }
+        return true;
+    };
+    double F, closest;
+    if (!measure(sites, true, &F, &closest)) return false;
+    std::vector<Point2d> trial;
+    for (int step = 0; step < options.areaPolishSteps; ++step) {
+        double gmax = 0;
+        for (size_t j = fixedCount; j < n; ++j) gmax = std::max(gmax, std::hypot(grad[j].x, grad[j].y));
+        if (!(gmax > 0)) break;
+        double eta = options.areaPolishMove * restrictedDmax / gmax;
+        bool accepted = false;
+        for (int halving = 0; halving < 8 && !accepted; ++halving, eta *= 0.5) {
+            trial = sites;
+            for (size_t j = fixedCount; j < n; ++j) {
+                Point2d z{sites[j].x - eta * grad[j].x, sites[j].y - eta * grad[j].y};
+                if (region.Contains(z) || clearOf(z) < clearance) continue;
+                trial[j] = detail::Wrap(z);
+            }
+            double F2, closest2;
+            if (!measure(trial, false, &F2, &closest2)) return false;
+            if (F2 < F && closest2 >= std::min(closest, minClear)) {
+                sites = trial;
+                accepted = true;
+            }
+        }
+        if (!accepted) break;
+        if (!measure(sites, true, &F, &closest)) return false;
+    }
+    // Closest-pair repair: a movable site nearer than the clearance to another site (two
+    // sites pushed out of the same disc can land side by side) moves to the circumcentre
+    // of one of its Delaunay triangles outside D and the fixed sites' discs that is
+    // farthest from every other site, if that is farther than its nearest neighbour now.
+    for (int round = 0; round < 8; ++round) {
+        std::vector<double> local = LocalMindists(sites);
+        size_t worst = n;
+        for (size_t j = fixedCount; j < n; ++j)
+            if (local[j] < minClear && (worst == n || local[j] < local[worst])) worst = j;
+        if (worst == n) break;
+        if (!dt.Build(sites, error)) return false;
+        dt.IncidentTriangles(int(worst), &tris);
+        auto nearestOther = [&](Point2d q) {
+            double best = 1e300;
+            for (size_t k = 0; k < n; ++k)
+                if (k != worst) best = std::min(best, detail::TorusDistance2(q, sites[k]));
+            return std::sqrt(best);
+        };
+        Point2d bestAt = sites[worst];
+        double bestDist = local[worst];
+        for (const auto& t : tris) {
+            Point2d q;
+            double r2;
+            if (!detail::Circumcircle(t.p[0], t.p[1], t.p[2], &q, &r2)) continue;
+            q = detail::Wrap(q);
+            if (region.Contains(q) || clearOf(q) < clearance) continue;
+            const double dist = nearestOther(q);
+            if (dist > bestDist) bestDist = dist, bestAt = q;
+        }
+        if (bestAt == sites[worst]) break;
+        sites[worst] = bestAt;
+    }
+    return true;
+}
+
 }  // namespace
 
 bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions& options,
@@ -1048,150 +1208,9 @@ bool CapacityConstrainedOptimize(std::vector<Point2d>& sites, const CcvtOptions&
     res.iterations = it;
     if (region && options.restrictedStep == CcvtRestrictedStep::Improved &&
         options.sampleDensity > 0 && options.areaPolishSteps > 0 && fixedCount < n) {
-        // Area polish (CcvtOptions::areaPolishSteps): gradient steps on the movable sites'
-        // ordinary Voronoi areas, F = sum over movable i of (A_i - 1/density)^2. Moving x_j
-        // by dx changes a neighbour k's area by -l_kj (m_kj - x_j) . dx / d_kj (l_kj, m_kj:
-        // length and midpoint of their Voronoi edge, d_kj = |x_k - x_j|) and its own by the
-        // negative sum. A step is the gradient scaled so that the largest move is `step`
-        // dmax, halved until F falls without the closest pair of a movable site falling below
-        // min(before, clearance); a moved site that would enter D or a fixed site's disc stays.
-        const double a = 1.0 / options.sampleDensity;
-        const double minClear = clearance > 0 ? clearance : 0.5 * restrictedDmax;
-        const double mu = options.areaPolishSpacing, r0 = options.areaPolishRadius * restrictedDmax;
-        std::vector<double> area(n);
-        std::vector<Point2d> grad(n);
-        std::vector<detail::StarTriangle> tris;
-        auto measure = [&](const std::vector<Point2d>& x, bool withGrad, double* F, double* closest) -> bool {
-            if (!dt.Build(x, error)) return false;
-            std::vector<Point2d> cc;
-            for (size_t i = 0; i < n; ++i) {
-                dt.IncidentTriangles(int(i), &tris);
-                cc.resize(tris.size());
-                double a2 = 0;
-                for (size_t t = 0; t < tris.size(); ++t) {
-                    double r2;
-                    detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
-                }
-                for (size_t t = 0; t < tris.size(); ++t) {
-                    const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
-                    a2 += p.x * q.y - q.x * p.y;
-                }
-                area[i] = 0.5 * a2;
-            }
-            double f = 0;
-            for (size_t i = fixedCount; i < n; ++i) f += (area[i] - a) * (area[i] - a);
-            // Spacing term: mu a^2 ((r0 - d) / r0)^2 for every Delaunay pair closer than r0 that
-            // holds a movable site (once per pair).
-            for (size_t j = fixedCount; j < n && mu > 0; ++j) {
-                dt.Neighbours(int(j), &idx, &pos);
-                for (size_t q = 0; q < idx.size(); ++q) {
-                    if (size_t(idx[q]) >= fixedCount && size_t(idx[q]) < j) continue;
-                    const double dd = std::hypot(pos[q].x - x[j].x, pos[q].y - x[j].y);
-                    if (dd < r0) f += mu * a * a * (r0 - dd) * (r0 - dd) / (r0 * r0);
-                }
-            }
-            *F = f;
-            std::vector<double> local = LocalMindists(x);
-            double mn = 1e300;
-            for (size_t i = fixedCount; i < n; ++i) mn = std::min(mn, local[i]);
-            *closest = mn;
-            if (!withGrad) return true;
-            for (size_t j = fixedCount; j < n; ++j) {
-                dt.IncidentTriangles(int(j), &tris);
-                cc.resize(tris.size());
-                for (size_t t = 0; t < tris.size(); ++t) {
-                    double r2;
-                    detail::Circumcircle(tris[t].p[0], tris[t].p[1], tris[t].p[2], &cc[t], &r2);
-                }
-                Point2d g{0, 0};
-                const Point2d xj = tris.empty() ? x[j] : tris[0].p[0];
-                for (size_t t = 0; t < tris.size(); ++t) {
-                    // The Voronoi edge between j and corner 2 of triangle t joins the
-                    // circumcentres of t and the next triangle.
-                    const Point2d &p = cc[t], &q = cc[(t + 1) % tris.size()];
-                    const int k = tris[t].index[2];
-                    const Point2d xk = tris[t].p[2];
-                    const double l = std::hypot(q.x - p.x, q.y - p.y);
-                    const double dkj = std::hypot(xk.x - xj.x, xk.y - xj.y);
-                    if (!(dkj > 0)) continue;
-                    const Point2d mid{0.5 * (p.x + q.x) - xj.x, 0.5 * (p.y + q.y) - xj.y};
-                    double w = area[j] - a;
-                    if (size_t(k) >= fixedCount) w -= area[size_t(k)] - a;
-                    g.x += 2 * l / dkj * mid.x * w, g.y += 2 * l / dkj * mid.y * w;
-                }
-                if (mu > 0) {
-                    dt.Neighbours(int(j), &idx, &pos);
-                    const Point2d xj2 = x[j];
-                    for (size_t q = 0; q < idx.size(); ++q) {
-                        const double dx = xj2.x - pos[q].x, dy = xj2.y - pos[q].y;
-                        const double dd = std::hypot(dx, dy);
-                        if (!(dd < r0) || !(dd > 0)) continue;
-                        const double k = -mu * a * a * 2 * (r0 - dd) / (r0 * r0) / dd;
-                        g.x += k * dx, g.y += k * dy;
-                    }
-                }
-                grad[j] = g;
-            }
-            return true;
-        };
-        double F, closest;
-        if (!measure(sites, true, &F, &closest)) return false;
-        std::vector<Point2d> trial;
-        for (int step = 0; step < options.areaPolishSteps; ++step) {
-            double gmax = 0;
-            for (size_t j = fixedCount; j < n; ++j) gmax = std::max(gmax, std::hypot(grad[j].x, grad[j].y));
-            if (!(gmax > 0)) break;
-            double eta = options.areaPolishMove * restrictedDmax / gmax;
-            bool accepted = false;
-            for (int halving = 0; halving < 8 && !accepted; ++halving, eta *= 0.5) {
-                trial = sites;
-                for (size_t j = fixedCount; j < n; ++j) {
-                    Point2d z{sites[j].x - eta * grad[j].x, sites[j].y - eta * grad[j].y};
-                    if (region->Contains(z) || clearOf(z) < clearance) continue;
-                    trial[j] = detail::Wrap(z);
-                }
-                double F2, closest2;
-                if (!measure(trial, false, &F2, &closest2)) return false;
-                if (F2 < F && closest2 >= std::min(closest, minClear)) {
-                    sites = trial;
-                    accepted = true;
-                }
-            }
-            if (!accepted) break;
-            if (!measure(sites, true, &F, &closest)) return false;
-        }
-        // Closest-pair repair: a movable site nearer than the clearance to another site (two
-        // sites pushed out of the same disc can land side by side) moves to the circumcentre
-        // of one of its Delaunay triangles outside D and the fixed sites' discs that is
-        // farthest from every other site, if that is farther than its nearest neighbour now.
-        for (int round = 0; round < 8; ++round) {
-            std::vector<double> local = LocalMindists(sites);
-            size_t worst = n;
-            for (size_t j = fixedCount; j < n; ++j)
-                if (local[j] < minClear && (worst == n || local[j] < local[worst])) worst = j;
-            if (worst == n) break;
-            if (!dt.Build(sites, error)) return false;
-            dt.IncidentTriangles(int(worst), &tris);
-            auto nearestOther = [&](Point2d q) {
-                double best = 1e300;
-                for (size_t k = 0; k < n; ++k)
-                    if (k != worst) best = std::min(best, detail::TorusDistance2(q, sites[k]));
-                return std::sqrt(best);
-            };
-            Point2d bestAt = sites[worst];
-            double bestDist = local[worst];
-            for (const auto& t : tris) {
-                Point2d q;
-                double r2;
-                if (!detail::Circumcircle(t.p[0], t.p[1], t.p[2], &q, &r2)) continue;
-                q = detail::Wrap(q);
-                if (region->Contains(q) || clearOf(q) < clearance) continue;
-                const double dist = nearestOther(q);
-                if (dist > bestDist) bestDist = dist, bestAt = q;
-            }
-            if (bestAt == sites[worst]) break;
-            sites[worst] = bestAt;
-        }
+        if (!PolishRestrictedAreas(sites, fixedCount, *region, options, restrictedDmax, clearance,
+                                   clearOf, error))
+            return false;
         if (!res.history.empty())
             RestrictedMindists(sites, fixedCount, restrictedDmax, &res.history.back().mindist,
                                &res.history.back().avgMindist);
