@@ -4,7 +4,7 @@
 #
 #   bash scripts/bench-mitsuba.sh [--scene scenes/cornell-box/cornell_box.gltf] [--res 256x256]
 #        [--spp 64] [--max-depth 5] [--rr-depth 5] [--threads 2] [--runs 5] [--variant llvm_ad_rgb]
-#        [--sampler independent|sobol|stratified]
+#        [--sampler independent|sobol|stratified] [--isa native|avx2]
 #
 # Set-up (first run only): a virtual environment .venv-mitsuba/ in the repository (git-ignored)
 # with the Mitsuba 3 wheel (MITSUBA_SPEC, default mitsuba==3.9.1), and Debian's libllvm19 for
@@ -15,6 +15,11 @@
 # both sides, or tessera's sobol against Mitsuba's ldsampler, stratified against stratified.
 # The table starts with the CPU model and its widest vector extension (AVX-512 lets Mitsuba
 # run 16-wide packets, AVX2 8-wide): figures measured on different CPUs are not comparable.
+# --isa avx2 emulates an AVX2 machine on an AVX-512 one, for both renderers alike: Embree's
+# isa=avx2 (tessera's and Mitsuba's bundled copy, through scripts/bench/embree_config_shim.c,
+# an LD_PRELOAD wrapper of rtcNewDevice) and Dr.Jit's LLVM back end set to 8-wide x86-64-v3
+# code without AVX-512 (jit_llvm_set_target). Same cores, caches and clock: an estimate of the
+# instruction-set effect, not a measurement on another CPU.
 #
 # Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded)
 # and the process CPU during it; Mitsuba is timed around mi.render() + evaluation on a loaded
@@ -38,12 +43,13 @@ THREADS=2
 RUNS=5
 VARIANT=llvm_ad_rgb
 SAMPLER=independent
+ISA=native
 TOOL="${TESSERA_TOOL:-build/tools/tessera}"
 VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
 OUT="${BENCH_OUT:-out/bench}"
 
-usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+usage() { sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --scene) SCENE="$2"; shift 2 ;;
@@ -55,6 +61,7 @@ while [[ $# -gt 0 ]]; do
     --runs) RUNS="$2"; shift 2 ;;
     --variant) VARIANT="$2"; shift 2 ;;
     --sampler) SAMPLER="$2"; shift 2 ;;
+    --isa) ISA="$2"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "bench-mitsuba.sh: unknown option '$1'" >&2; usage 2 >&2 ;;
   esac
@@ -63,6 +70,7 @@ done
 [[ -x "$TOOL" ]] || { echo "bench-mitsuba.sh: $TOOL not built (bash scripts/build.sh)" >&2; exit 1; }
 [[ "$SAMPLER" =~ ^(independent|sobol|stratified)$ ]] ||
   { echo "bench-mitsuba.sh: --sampler $SAMPLER: one of independent, sobol, stratified" >&2; exit 1; }
+[[ "$ISA" =~ ^(native|avx2)$ ]] || { echo "bench-mitsuba.sh: --isa $ISA: one of native, avx2" >&2; exit 1; }
 [[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --runs $RUNS: must be >= 1" >&2; exit 1; }
 
 # --- set-up: libLLVM 19 and the virtual environment -------------------------------------------
@@ -89,6 +97,13 @@ mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
   --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
 
+if [[ "$ISA" == avx2 ]]; then
+  grep -qw avx2 /proc/cpuinfo || { echo "bench-mitsuba.sh: --isa avx2: this CPU has no AVX2" >&2; exit 1; }
+  SHIM="$(cd "$OUT" && pwd)/embree_config_shim.so"
+  cc -shared -fPIC -O2 -o "$SHIM" scripts/bench/embree_config_shim.c -ldl
+  export LD_PRELOAD="$SHIM" EMBREE_SHIM_CONFIG="isa=avx2"
+fi
+
 # --- both, interleaved ---------------------------------------------------------------------------
 # One Python process loads the Mitsuba scene once; then run i is tessera's i-th render (a child
 # process) followed by Mitsuba's i-th warm render, so that the load of the shared machine drifts
@@ -97,14 +112,27 @@ T_ARGS=("$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" -
         --threads "$THREADS" --sampler "$SAMPLER" -o "$OUT/tessera-$name.exr")
 echo "tessera: ${T_ARGS[*]}" >&2
 echo "mitsuba: $VARIANT, $OUT/mitsuba/$name.xml, $THREADS threads (1 cold + $RUNS warm runs, interleaved with tessera's)" >&2
-R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/mitsuba-$name.exr" "${T_ARGS[@]}" <<'EOF'
-import re, resource, subprocess, sys, time
+R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/mitsuba-$name.exr" "$ISA" "${T_ARGS[@]}" <<'EOF'
+import ctypes, re, resource, subprocess, sys, time
 import mitsuba as mi
 import drjit as dr
 xml, variant, threads, runs, out = sys.argv[1], sys.argv[2], int(sys.argv[3]), int(sys.argv[4]), sys.argv[5]
-tessera = sys.argv[6:]
+isa, tessera = sys.argv[6], sys.argv[7:]
 mi.set_variant(variant)
 dr.set_thread_count(threads)
+if isa == "avx2" and variant.startswith("llvm_"):
+    # Dr.Jit's C++ API (not exposed to Python): 8-wide kernels without AVX-512, before any
+    # kernel is compiled (the kernel cache is keyed by the target).
+    core = ctypes.CDLL(dr.__path__[0] + "/libdrjit-core.so")
+    features = core["_Z24jit_llvm_target_featuresv"]
+    features.restype = ctypes.c_char_p
+    host = features().decode().split(",")
+    wide = ("avx512", "amx", "avx10", "evex512")
+    kept = ",".join("-" + f[1:] if f[1:].startswith(wide) else f for f in host)
+    core["_Z19jit_llvm_set_targetPKcS0_j"](b"x86-64-v3", kept.encode(), ctypes.c_uint32(8))
+    width = core["_Z21jit_llvm_vector_widthv"]
+    width.restype = ctypes.c_uint32
+    print(f"  mitsuba: LLVM target x86-64-v3, {width()}-wide, no AVX-512", file=sys.stderr)
 sys.path.insert(0, "scripts")
 import mitsuba_gltf  # the glTF plugins the export may use (thin-walled glass)
 mitsuba_gltf.register()
@@ -177,8 +205,9 @@ awk -v scene="$SCENE" -v res="$RES" -v spp="$SPP" -v depth="$DEPTH" -v threads="
     -v mcold="$M_COLD" -v samples="$SAMPLES" -v variant="$VARIANT" -v mver="$M_VERSION" \
     -v tcpu="$T_CPU" -v mcpu="$M_CPU" -v sampler="$SAMPLER" -v rrdepth="$RR_DEPTH" \
     -v rmin="$R_MIN" -v rmax="$R_MAX" -v tloop="$T_LOOP" -v lmin="$L_MIN" -v lmax="$L_MAX" \
-    -v cpu="${CPU_MODEL:-unknown}" -v vector="$VECTOR" -v cores="$(nproc)" 'BEGIN {
+    -v cpu="${CPU_MODEL:-unknown}" -v vector="$VECTOR" -v isa="$ISA" -v cores="$(nproc)" 'BEGIN {
   printf "CPU %s (%s cores visible), widest vector extension %s\n", cpu, cores, vector
+  if (isa == "avx2") printf "both renderers restricted to AVX2 (--isa avx2: Embree isa=avx2, Dr.Jit 8-wide x86-64-v3)\n"
   printf "scene %s, %s, %d spp, max depth %d, rr depth %d, %d threads, sampler %s, median of %d runs\n", scene, res, spp, depth, rrdepth, threads, sampler, runs
   printf "  tessera            %8.3f s  %6.3f M samples/s  %6.2f M rays/s  CPU %.3f s (whole process; sample loop %.3f s)\n", tmed, tsps, trps, tcpu, tloop
   printf "  mitsuba %-11s%8.3f s  %6.3f M samples/s  CPU %.3f s (render only; cold, with JIT: %.3f s; mitsuba %s)\n", variant, mmed, samples / mmed / 1e6, mcpu, mcold, mver
