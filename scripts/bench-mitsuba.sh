@@ -4,7 +4,7 @@
 #
 #   bash scripts/bench-mitsuba.sh [--scene scenes/cornell-box/cornell_box.gltf] [--res 256x256]
 #        [--spp 64] [--max-depth 5] [--rr-depth 5] [--threads 2] [--runs 5] [--variant llvm_ad_rgb]
-#        [--sampler independent|sobol|stratified] [--isa native|avx2]
+#        [--sampler independent|sobol|stratified] [--isa native|avx2] [--mse] [--ref-spp 4096]
 #
 # Set-up (first run only): a virtual environment .venv-mitsuba/ in the repository (git-ignored)
 # with the Mitsuba 3 wheel (MITSUBA_SPEC, default mitsuba==3.9.1), and Debian's libllvm19 for
@@ -20,6 +20,15 @@
 # an LD_PRELOAD wrapper of rtcNewDevice) and Dr.Jit's LLVM back end set to 8-wide x86-64-v3
 # code without AVX-512 (jit_llvm_set_target). Same cores, caches and clock: an estimate of the
 # instruction-set effect, not a measurement on another CPU.
+#
+# --mse: the error too, so that the two can be compared at equal error. Each renderer's image of
+# every timed run (run i: seed i on both sides) is measured by `tessera mse` against that
+# renderer's own reference (independent sampler, --ref-spp, made once and kept in the output
+# folder; Mitsuba's in passes of 256 spp), and the table gains the mean MSE +- its standard
+# error and the CPU ratio at equal error, (MSE_M CPU_M) / (MSE_T CPU_T): with error falling as
+# 1/spp, the CPU time each renderer needs for the same MSE. Own references, because the two
+# expected images differ slightly at edges (Mitsuba's Gaussian is cut at 2 pixels, tessera's at
+# 1.5).
 #
 # Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded)
 # and the process CPU during it; Mitsuba is timed around mi.render() + evaluation on a loaded
@@ -44,6 +53,8 @@ RUNS=5
 VARIANT=llvm_ad_rgb
 SAMPLER=independent
 ISA=native
+MSE=0
+REF_SPP=4096
 TOOL="${TESSERA_TOOL:-build/tools/tessera}"
 VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
@@ -62,6 +73,8 @@ while [[ $# -gt 0 ]]; do
     --variant) VARIANT="$2"; shift 2 ;;
     --sampler) SAMPLER="$2"; shift 2 ;;
     --isa) ISA="$2"; shift 2 ;;
+    --mse) MSE=1; shift ;;
+    --ref-spp) REF_SPP="$2"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "bench-mitsuba.sh: unknown option '$1'" >&2; usage 2 >&2 ;;
   esac
@@ -71,6 +84,7 @@ done
 [[ "$SAMPLER" =~ ^(independent|sobol|stratified)$ ]] ||
   { echo "bench-mitsuba.sh: --sampler $SAMPLER: one of independent, sobol, stratified" >&2; exit 1; }
 [[ "$ISA" =~ ^(native|avx2)$ ]] || { echo "bench-mitsuba.sh: --isa $ISA: one of native, avx2" >&2; exit 1; }
+[[ "$REF_SPP" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --ref-spp $REF_SPP: must be >= 1" >&2; exit 1; }
 [[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --runs $RUNS: must be >= 1" >&2; exit 1; }
 
 # --- set-up: libLLVM 19 and the virtual environment -------------------------------------------
@@ -97,6 +111,47 @@ mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
   --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
 
+# --- references for --mse (made once per scene and settings, with the native instruction set)
+REF_TAG="$name-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP"
+T_REF="$OUT/ref/tessera-$REF_TAG.exr"
+M_REF="$OUT/ref/mitsuba-$REF_TAG.exr"
+if [[ "$MSE" == 1 ]]; then
+  mkdir -p "$OUT/ref"
+  if [[ ! -f "$T_REF" ]]; then
+    echo "bench-mitsuba.sh: tessera reference, $REF_SPP spp -> $T_REF" >&2
+    "$TOOL" render "$SCENE" --res "$RES" --spp "$REF_SPP" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
+      --threads "$THREADS" --sampler independent --seed 424242 -o "$T_REF" >&2
+  fi
+  if [[ ! -f "$M_REF" ]]; then
+    echo "bench-mitsuba.sh: Mitsuba reference, $REF_SPP spp -> $M_REF" >&2
+    "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp 256 --max-depth "$DEPTH" \
+      --rr-depth "$RR_DEPTH" --sampler independent -o "$OUT/ref/mitsuba-ref.xml" >&2
+    "$PY" - "$OUT/ref/mitsuba-ref.xml" "$REF_SPP" "$THREADS" "$M_REF" <<'EOF' >&2
+import sys, time
+import mitsuba as mi
+import drjit as dr
+xml, ref_spp, threads, out = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+mi.set_variant("llvm_ad_rgb")
+dr.set_thread_count(threads)
+sys.path.insert(0, "scripts")
+import mitsuba_gltf
+mitsuba_gltf.register()
+scene = mi.load_file(xml)
+passes, t0 = max(1, ref_spp // 256), time.perf_counter()
+acc = None
+for k in range(passes):  # 256 spp a pass: all of a pass's paths are in memory at once
+    img = mi.render(scene, seed=424242 + k)
+    acc = img if acc is None else acc + img
+    dr.eval(acc)
+    done = time.perf_counter() - t0
+    print(f"\r  Mitsuba reference: pass {k + 1}/{passes}, ETA {done / (k + 1) * (passes - k - 1):.0f} s",
+          end="", file=sys.stderr, flush=True)
+print(file=sys.stderr)
+mi.util.write_bitmap(out, acc / passes, write_async=False)
+EOF
+  fi
+fi
+
 if [[ "$ISA" == avx2 ]]; then
   grep -qw avx2 /proc/cpuinfo || { echo "bench-mitsuba.sh: --isa avx2: this CPU has no AVX2" >&2; exit 1; }
   SHIM="$(cd "$OUT" && pwd)/embree_config_shim.so"
@@ -108,11 +163,12 @@ fi
 # One Python process loads the Mitsuba scene once; then run i is tessera's i-th render (a child
 # process) followed by Mitsuba's i-th warm render, so that the load of the shared machine drifts
 # over both alike. Mitsuba's cold render (JIT compilation) comes first and is reported apart.
+# Run i: seed i on both sides, images $OUT/tessera-NAME-i.exr and $OUT/mitsuba-NAME-i.exr.
 T_ARGS=("$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH"
-        --threads "$THREADS" --sampler "$SAMPLER" -o "$OUT/tessera-$name.exr")
+        --threads "$THREADS" --sampler "$SAMPLER")
 echo "tessera: ${T_ARGS[*]}" >&2
 echo "mitsuba: $VARIANT, $OUT/mitsuba/$name.xml, $THREADS threads (1 cold + $RUNS warm runs, interleaved with tessera's)" >&2
-R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/mitsuba-$name.exr" "$ISA" "${T_ARGS[@]}" <<'EOF'
+R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/%s-$name-%d.exr" "$ISA" "${T_ARGS[@]}" <<'EOF'
 import ctypes, re, resource, subprocess, sys, time
 import mitsuba as mi
 import drjit as dr
@@ -143,9 +199,10 @@ def mitsuba_run(i):
     dr.eval(img)
     dr.sync_thread()
     return img, time.perf_counter() - t0, time.process_time() - c0  # CPU: all threads
-def tessera_run():
+def tessera_run(i):
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    p = subprocess.run(tessera, capture_output=True, text=True)
+    p = subprocess.run(tessera + ["--seed", str(i), "-o", out % ("tessera", i)],
+                       capture_output=True, text=True)
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         sys.exit(f"bench-mitsuba.sh: tessera failed: {p.stderr.strip()}")
@@ -162,13 +219,13 @@ img, wall, cpu = mitsuba_run(0)
 print(f"  mitsuba cold: {wall:.3f} s, CPU {cpu:.3f} s", file=sys.stderr)
 mcold, T, M = wall, [], []
 for i in range(1, runs + 1):
-    T.append(tessera_run())
+    T.append(tessera_run(i))
     img, wall, cpu = mitsuba_run(i)
     M.append((wall, cpu))
+    mi.util.write_bitmap(out % ("mitsuba", i), img, write_async=False)  # after the timing
     print(f"  run {i}: tessera {T[-1][0]:.3f} s ({T[-1][1]:.3f} M samples/s, {T[-1][2]:.2f} M "
           f"rays/s, process CPU {T[-1][3]:.3f} s, sample loop {T[-1][4]:.3f} s) | mitsuba "
           f"{wall:.3f} s, CPU {cpu:.3f} s", file=sys.stderr)
-mi.util.write_bitmap(out, img, write_async=False)
 def med(v):
     v = sorted(v)
     return v[len(v) // 2] if len(v) % 2 else 0.5 * (v[len(v) // 2 - 1] + v[len(v) // 2])
@@ -191,7 +248,7 @@ for f in sse4_2:SSE4.2 avx:AVX avx2:AVX2 avx512f:AVX-512; do
 done
 read -r W H <<<"${RES/x/ }"
 SAMPLES=$((W * H * SPP))
-"$PY" - "$OUT/tessera-$name.exr" "$OUT/mitsuba-$name.exr" <<'EOF' >&2 || true
+"$PY" - "$OUT/tessera-$name-1.exr" "$OUT/mitsuba-$name-1.exr" <<'EOF' >&2 || true
 import sys
 import mitsuba as mi
 mi.set_variant("scalar_rgb")
@@ -214,3 +271,24 @@ awk -v scene="$SCENE" -v res="$RES" -v spp="$SPP" -v depth="$DEPTH" -v threads="
   printf "  ratio mitsuba/tessera: wall time %.2f, CPU time %.2f (above 1: tessera is faster; CPU ratio of the interleaved pairs %.2f-%.2f)\n", mmed / tmed, mcpu / tcpu, rmin, rmax
   printf "  ratio mitsuba/tessera, render only on both sides (tessera'"'"'s sample-loop CPU): %.2f (pairs %.2f-%.2f)\n", mcpu / tloop, lmin, lmax
 }'
+
+# --- error at equal spp, and the CPU ratio at equal error (--mse) ---------------------------------
+if [[ "$MSE" == 1 ]]; then
+  mses() {  # renderer reference: the MSE of each run's image, one a line
+    for i in $(seq 1 "$RUNS"); do "$TOOL" mse "$OUT/$1-$name-$i.exr" "$2"; done |
+      grep -o '[0-9.eE+-]*' | head -n "$RUNS"
+  }
+  T_MSE="$(mses tessera "$T_REF" | tr '\n' ' ')"
+  M_MSE="$(mses mitsuba "$M_REF" | tr '\n' ' ')"
+  awk -v t="$T_MSE" -v m="$M_MSE" -v tcpu="$T_CPU" -v tloop="$T_LOOP" -v mcpu="$M_CPU" \
+      -v refspp="$REF_SPP" -v runs="$RUNS" 'function stats(s, out,   n, v, i, mu, ss) {
+    n = split(s, v, " "); mu = 0; for (i = 1; i <= n; ++i) mu += v[i]; mu /= n
+    ss = 0; for (i = 1; i <= n; ++i) ss += (v[i] - mu) ^ 2
+    out[1] = mu; out[2] = n > 1 ? sqrt(ss / (n - 1) / n) : 0
+  }
+  BEGIN {
+    stats(t, T); stats(m, M)
+    printf "  MSE against its own %d-spp reference, mean of %d seeds: tessera %.4g +- %.2g, mitsuba %.4g +- %.2g (tessera/mitsuba %.3f)\n", refspp, runs, T[1], T[2], M[1], M[2], T[1] / M[1]
+    printf "  CPU ratio at equal error, (MSE CPU) mitsuba / tessera: %.2f whole process, %.2f render only (above 1: tessera is faster)\n", M[1] * mcpu / (T[1] * tcpu), M[1] * mcpu / (T[1] * tloop)
+  }'
+fi
