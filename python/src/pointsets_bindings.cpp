@@ -79,7 +79,7 @@ nb::dict FpoInfo(const FpoResult& r) {
 
 std::pair<PointArrayOut, nb::dict> Fpo(const PointArrayIn& initial, const std::string& variant,
                                        double target, double minGain, int maxIterations,
-                                       size_t fixed,
+                                       double overRelaxation, size_t fixed,
                                        const std::optional<std::vector<PointArrayIn>>& region,
                                        nb::object progress) {
     std::vector<Point2d> points = ToPoints(initial);
@@ -92,6 +92,9 @@ std::pair<PointArrayOut, nb::dict> Fpo(const PointArrayIn& initial, const std::s
     o.targetMindist = target;
     o.minGain = minGain;
     o.maxIterations = maxIterations;
+    if (!(overRelaxation >= 1 && overRelaxation < 2))
+        RaiseValueError("over_relaxation: must be in [1, 2), got " + std::to_string(overRelaxation));
+    o.overRelaxation = overRelaxation;
     o.fixedCount = fixed;
     const DisallowedRegion d = ToRegion(region);
     if (!d.Empty()) o.disallowed = &d;
@@ -208,12 +211,14 @@ void BindPointsets(nb::module_& m) {
           nb::arg("n"), "Rank-1 (Korobov) lattice with the largest toroidal mindist.");
 
     m.def("fpo", &Fpo, nb::arg("points"), nb::arg("variant") = "hybrid", nb::arg("target") = 0.925,
-          nb::arg("min_gain") = 1e-9, nb::arg("max_iterations") = 2000, nb::arg("fixed") = 0,
+          nb::arg("min_gain") = 1e-9, nb::arg("max_iterations") = 2000,
+          nb::arg("over_relaxation") = 1.5, nb::arg("fixed") = 0,
           nb::arg("region") = nb::none(), nb::arg("progress") = nb::none(),
           "Farthest-point optimization (thesis 4.4) of the initial points: every point in turn "
           "moves to the centre of the largest empty circle. Stops at the target global mindist "
           "deltaX (relative to dmax; 0 = off), when the average mindist gains less than min_gain "
-          "three times in a row, or at max_iterations. Restricted (4.5): the first `fixed` points "
+          "three times in a row, or at max_iterations. over_relaxation: of the hybrid's local "
+          "moves, in [1, 2) (1: plain FPO; the tool's --over-relaxation). Restricted (4.5): the first `fixed` points "
           "stay put and no point is moved into `region`. Returns (points, info).");
     m.def("ccvt", &Ccvt, nb::arg("points"), nb::arg("samples_per_site") = 1024,
           nb::arg("max_iterations") = 80, nb::arg("seed") = 1, nb::arg("fixed") = 0,

@@ -31,6 +31,14 @@ def test_fpo_equals_the_tool_bit_for_bit(tool, tmp_path):
     assert info["mindist"] >= 0.925 and info["iterations"] > 0
 
 
+def test_plain_fpo_equals_the_tool_and_differs_from_over_relaxed(tool, tmp_path):
+    theirs = gen(tool, tmp_path, "--method", "fpo", "-n", 256, "--seed", 2, "--over-relaxation", 1)
+    plain, _ = pointsets.fpo(pointsets.random(256, 2), over_relaxation=1.0)
+    assert np.array_equal(plain, theirs)
+    relaxed, _ = pointsets.fpo(pointsets.random(256, 2))
+    assert not np.array_equal(plain, relaxed)
+
+
 def test_ccvt_equals_the_tool_bit_for_bit(tool, tmp_path):
     theirs = gen(tool, tmp_path, "--method", "ccvt", "-n", 256, "--seed", 5, "--samples-per-site", 64)
     mine, info = pointsets.ccvt(pointsets.random(256, 5), samples_per_site=64, seed=5)
@@ -96,6 +104,8 @@ def test_bad_input_raises_value_error():
         pointsets.stats(np.array([[0.5, 0.5], [1.5, 0.2], [0.1, 0.1]]))
     with pytest.raises(ValueError, match="variant"):
         pointsets.fpo(pointsets.random(16, 1), variant="fast")
+    with pytest.raises(ValueError, match="over_relaxation"):
+        pointsets.fpo(pointsets.random(16, 1), over_relaxation=2.0)
     with pytest.raises(ValueError, match="same n"):
         pointsets.rdf([pointsets.random(16, 1), pointsets.random(17, 1)])
     with pytest.raises(ValueError):
