@@ -187,6 +187,33 @@ TileFrame MakeTileFrame(const std::vector<Point2d>& reference, double dNormalise
         if (!t.region.Contains(cand[k])) t.points.push_back(cand[k]);
     return t;
 }
+
+// CCVT options of the restricted tests, and a converged CCVT reference of 256 points.
+CcvtOptions RestrictedTestOptions() {
+    CcvtOptions o;
+    o.samplesPerSite = 256;
+    o.maxIterations = 40;
+    return o;
+}
+std::vector<Point2d> ConvergedCcvtReference(uint64_t seed) {
+    auto reference = RandomPoints(256, seed);
+    std::string e;
+    EXPECT_TRUE(CapacityConstrainedOptimize(reference, RestrictedTestOptions(), nullptr, &e)) << e;
+    return reference;
+}
+
+// Optimises the frame's interior with o (fixedCount and region set here) and checks what every
+// restricted run must keep: the fixed points where they were, the others out of the region.
+std::vector<Point2d> OptimizeTileInterior(const TileFrame& t, CcvtOptions o, CcvtResult* r) {
+    auto p = t.points;
+    o.fixedCount = t.fixed;
+    o.disallowed = &t.region;
+    std::string e;
+    EXPECT_TRUE(CapacityConstrainedOptimize(p, o, r, &e)) << e;
+    for (size_t i = 0; i < t.fixed; ++i) EXPECT_EQ(p[i], t.points[i]);
+    for (size_t i = t.fixed; i < p.size(); ++i) EXPECT_FALSE(t.region.Contains(p[i])) << i;
+    return p;
+}
 }  // namespace
 
 TEST(Ccvt, RestrictedEmptyRegionDoesNotStackPointsOnItsBoundary) {
@@ -218,25 +245,15 @@ TEST(Ccvt, RestrictedTileFrameKeepsTheGlobalMindist) {
     // The interior of a tile between fixed frame points (thesis 4.5): the improved step keeps
     // deltaX high (of the movable points, and of the whole set up to the frame's own); the
     // thesis's step loses it at the frame's border, as its Table 4.2 reports.
-    auto reference = RandomPoints(256, 21);
-    CcvtOptions ro;
-    ro.samplesPerSite = 256;
-    ro.maxIterations = 40;
-    std::string e;
-    ASSERT_TRUE(CapacityConstrainedOptimize(reference, ro, nullptr, &e)) << e;
+    const auto reference = ConvergedCcvtReference(21);
     TileFrame t = MakeTileFrame(reference, 0.75, 22);
     ASSERT_GT(t.fixed, 20u);
     double whole[2], movable[2];
     for (int step = 0; step < 2; ++step) {
-        auto p = t.points;
-        CcvtOptions o = ro;
-        o.fixedCount = t.fixed;
-        o.disallowed = &t.region;
+        CcvtOptions o = RestrictedTestOptions();
         o.restrictedStep = step ? CcvtRestrictedStep::Improved : CcvtRestrictedStep::Thesis;
         CcvtResult r;
-        ASSERT_TRUE(CapacityConstrainedOptimize(p, o, &r, &e)) << e;
-        for (size_t i = 0; i < t.fixed; ++i) EXPECT_EQ(p[i], t.points[i]);
-        for (size_t i = t.fixed; i < p.size(); ++i) EXPECT_FALSE(t.region.Contains(p[i])) << i;
+        const auto p = OptimizeTileInterior(t, o, &r);
         double avg;
         Mindists(p, &whole[step], &avg);
         EXPECT_GT(avg, 0.83) << step;
@@ -255,35 +272,26 @@ TEST(Ccvt, RestrictedAreaPolishEqualisesTheCellsNextToTheFrame) {
     // tessellation leaves the movable cells next to the frame 10-15% off (docs/tilesets.md,
     // Table 4.2). The polish (with the tile builder's settings) lowers E' of the whole set and
     // keeps the spacing and the region.
-    auto reference = RandomPoints(256, 31);
-    CcvtOptions ro;
-    ro.samplesPerSite = 256;
-    ro.maxIterations = 40;
-    std::string e;
-    ASSERT_TRUE(CapacityConstrainedOptimize(reference, ro, nullptr, &e)) << e;
+    const auto reference = ConvergedCcvtReference(31);
     TileFrame t = MakeTileFrame(reference, 0.75, 32);
     PointSetStats stats[2];
     double movable[2];
     for (int polish = 0; polish < 2; ++polish) {
-        auto p = t.points;
-        CcvtOptions o = ro;
-        o.fixedCount = t.fixed;
-        o.disallowed = &t.region;
+        CcvtOptions o = RestrictedTestOptions();
         o.sampleDensity = double(reference.size());
         o.areaPolishSteps = polish ? 40 : 0;
         o.areaPolishSpacing = 3;
         CcvtResult r;
-        ASSERT_TRUE(CapacityConstrainedOptimize(p, o, &r, &e)) << e;
-        for (size_t i = 0; i < t.fixed; ++i) EXPECT_EQ(p[i], t.points[i]);
-        for (size_t i = t.fixed; i < p.size(); ++i) EXPECT_FALSE(t.region.Contains(p[i])) << i;
+        const auto p = OptimizeTileInterior(t, o, &r);
+        std::string e;
         ASSERT_TRUE(ComputeStats(p, &stats[polish], &e)) << e;
         movable[polish] = r.mindist;
     }
     std::printf("E' %.3e -> %.3e, mean mindist %.4f -> %.4f, movable deltaX %.4f -> %.4f\n",
                 stats[0].energy, stats[1].energy, stats[0].avgMindist, stats[1].avgMindist,
                 movable[0], movable[1]);
-    EXPECT_LT(stats[1].energy, 0.5 * stats[0].energy);  // measured 5.30e-3 -> 1.79e-3
-    EXPECT_GT(stats[1].avgMindist, 0.87);  // 0.847 -> 0.894
+    EXPECT_LT(stats[1].energy, 0.5 * stats[0].energy);  // measured 5.49e-3 -> 1.79e-3
+    EXPECT_GT(stats[1].avgMindist, 0.87);  // 0.846 -> 0.893
     EXPECT_GE(movable[1], std::min(movable[0], 0.7) - 1e-9);
 }
 
