@@ -84,7 +84,9 @@ done
 [[ "$SAMPLER" =~ ^(independent|sobol|stratified)$ ]] ||
   { echo "bench-mitsuba.sh: --sampler $SAMPLER: one of independent, sobol, stratified" >&2; exit 1; }
 [[ "$ISA" =~ ^(native|avx2)$ ]] || { echo "bench-mitsuba.sh: --isa $ISA: one of native, avx2" >&2; exit 1; }
-[[ "$REF_SPP" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --ref-spp $REF_SPP: must be >= 1" >&2; exit 1; }
+[[ "$REF_SPP" =~ ^[1-9][0-9]*$ ]] && (( REF_SPP <= 256 || REF_SPP % 256 == 0 )) ||
+  { echo "bench-mitsuba.sh: --ref-spp $REF_SPP: must be 1-256 or a multiple of 256" >&2; exit 1; }
+PASS_SPP=$(( REF_SPP < 256 ? REF_SPP : 256 ))  # Mitsuba's reference: passes of PASS_SPP
 [[ "$RUNS" =~ ^[1-9][0-9]*$ ]] || { echo "bench-mitsuba.sh: --runs $RUNS: must be >= 1" >&2; exit 1; }
 
 # --- set-up: libLLVM 19 and the virtual environment -------------------------------------------
@@ -124,22 +126,21 @@ if [[ "$MSE" == 1 ]]; then
   fi
   if [[ ! -f "$M_REF" ]]; then
     echo "bench-mitsuba.sh: Mitsuba reference, $REF_SPP spp -> $M_REF" >&2
-    "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp 256 --max-depth "$DEPTH" \
+    "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$PASS_SPP" --max-depth "$DEPTH" \
       --rr-depth "$RR_DEPTH" --sampler independent -o "$OUT/ref/mitsuba-ref.xml" >&2
-    "$PY" - "$OUT/ref/mitsuba-ref.xml" "$REF_SPP" "$THREADS" "$M_REF" <<'EOF' >&2
+    "$PY" - "$OUT/ref/mitsuba-ref.xml" "$((REF_SPP / PASS_SPP))" "$THREADS" "$M_REF" <<'EOF' >&2
 import sys, time
 import mitsuba as mi
 import drjit as dr
-xml, ref_spp, threads, out = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+xml, passes, threads, out = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 mi.set_variant("llvm_ad_rgb")
 dr.set_thread_count(threads)
 sys.path.insert(0, "scripts")
 import mitsuba_gltf
 mitsuba_gltf.register()
 scene = mi.load_file(xml)
-passes, t0 = max(1, ref_spp // 256), time.perf_counter()
-acc = None
-for k in range(passes):  # 256 spp a pass: all of a pass's paths are in memory at once
+t0, acc = time.perf_counter(), None
+for k in range(passes):  # all of a pass's paths are in memory at once
     img = mi.render(scene, seed=424242 + k)
     acc = img if acc is None else acc + img
     dr.eval(acc)
