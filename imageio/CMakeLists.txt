@@ -1,5 +1,6 @@
 # tessera::imageio — image files through OpenImageIO, loaded on first use (see image_io.h):
-#   tessera::imageio         the loader that programs link (no OpenImageIO);
+#   tessera::imageio         the loader that programs link (no OpenImageIO; EXR files are
+#                            written here with OpenEXR);
 #   tessera-imageio.so       the module with the OpenImageIO code, dlopen()ed by the loader,
 #                            beside the tessera command in the build tree, and in
 #                            <libdir>/tessera when installed;
@@ -25,12 +26,13 @@ target_link_options(tessera_imageio_module PRIVATE -Wl,--no-undefined)
 tessera_set_warnings(tessera_imageio_module)
 install(TARGETS tessera_imageio_module LIBRARY DESTINATION ${TESSERA_IMAGEIO_INSTALL_DIR})
 
-add_library(tessera_imageio STATIC src/loader.cpp)
+find_package(OpenEXR 3.1 CONFIG REQUIRED)  # EXR writing in the loader (src/exr_output.h)
+add_library(tessera_imageio STATIC src/loader.cpp src/exr_output.cpp)
 add_library(tessera::imageio ALIAS tessera_imageio)
 target_include_directories(tessera_imageio PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_definitions(tessera_imageio PRIVATE ${_tessera_imageio_defs})
-target_link_libraries(tessera_imageio PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(tessera_imageio PRIVATE ${CMAKE_DL_LIBS} OpenEXR::OpenEXR)
 tessera_set_warnings(tessera_imageio)
 add_dependencies(tessera_imageio tessera_imageio_module)  # whoever loads it gets it built
 

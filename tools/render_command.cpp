@@ -14,6 +14,7 @@
 // samples/s and rays/s of the sample loop, and the rays per sample by kind.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -60,7 +61,10 @@ void RunRender(const RenderCommandOptions& o) {
         CheckWritable(output, "-o");
     }
     // Image I/O is loaded when the image is written; a missing module must not wait for that.
-    if (!o.outputs.empty() && !imageio::Find(&error)) throw CommandError("-o: " + error);
+    // (EXR is written without it.)
+    if (std::any_of(o.outputs.begin(), o.outputs.end(), imageio::NeedsModuleToWrite) &&
+        !imageio::Find(&error))
+        throw CommandError("-o: " + error);
     RenderSetup setup = PrepareRender(o.flags, o.aovs);
     const samplers::Point2i res = setup.resolution;
     renderer::RenderOptions& options = setup.render;

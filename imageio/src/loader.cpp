@@ -1,11 +1,13 @@
 // The loader side of tessera::imageio: finds the module relative to the running executable
-// (never through an absolute build path) and forwards every call to it.
+// (never through an absolute build path) and forwards every call to it, but EXR writing,
+// which OpenEXR does here (exr_output.h).
 #include <dlfcn.h>
 #include <unistd.h>
 
 #include <cstring>
 #include <mutex>
 
+#include "exr_output.h"
 #include "module.h"
 
 namespace tessera::imageio {
@@ -112,11 +114,16 @@ std::unique_ptr<ImageInput> OpenMemoryInput(const unsigned char* data, size_t si
 }
 
 std::unique_ptr<ImageOutput> CreateOutput(const std::string& path, std::string* error) {
+    auto fromModule = [path](std::string* why) -> std::unique_ptr<ImageOutput> {
+        const internal::Module* m = internal::Get(why);
+        return m ? m->createOutput(path, why) : nullptr;
+    };
+    if (internal::IsExrPath(path)) return internal::CreateExrOutput(fromModule);
     std::string ignored;
-    if (!error) error = &ignored;
-    const internal::Module* m = internal::Get(error);
-    return m ? m->createOutput(path, error) : nullptr;
+    return fromModule(error ? error : &ignored);
 }
+
+bool NeedsModuleToWrite(const std::string& path) { return !internal::IsExrPath(path); }
 
 std::unique_ptr<Canvas> CreateCanvas(int width, int height, std::string* error) {
     std::string ignored;

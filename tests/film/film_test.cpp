@@ -17,6 +17,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "tessera/imageio/image_io.h"
 #include "tessera/renderer/film.h"
 #include "tessera/renderer/filter.h"
 #include "tessera/renderer/image_io.h"
@@ -399,6 +400,96 @@ TEST(ImageIo, ExrRoundTripWithAovsAndMetadata) {
         }
     fs::remove(path);
     EXPECT_TRUE(NoTempLeft(fs::temp_directory_path(), fs::path(path).filename().string() + "."));
+}
+
+// EXR files are written by OpenEXR in the loader (no image module): what OpenImageIO then reads
+// back -- windows, channels in order, pixels, every attribute by name, type and value -- is
+// what it reads from the file OpenImageIO itself writes for the same image (but the time).
+TEST(ImageIo, ExrFromOpenExrReadsBackAsOpenImageIosOwn) {
+    tr::FloatImage image;
+    image.width = 5, image.height = 3, image.originX = 2, image.originY = 1;
+    image.fullWidth = 9, image.fullHeight = 6;
+    image.channels = {"R", "G", "B", "variance", "normal.X", "albedo.R"};
+    for (size_t i = 0; i < size_t(5 * 3 * 6); ++i) image.pixels.push_back(0.37f * float(i) - 4.0f);
+    tr::ImageAttributes attributes;
+    attributes.ints = {{"tessera:spp", 7}};
+    attributes.floats = {{"tessera:renderSeconds", 0.125f}};
+    attributes.strings = {{"tessera:sampler", "sobol"}, {"tessera:seed", "42"}};
+    const std::string ours = TempPath("openexr.exr"), theirs = TempPath("oiio.exr");
+    std::string error;
+    ASSERT_TRUE(tr::WriteExr(ours, image, attributes, &error)) << error;
+    {   // OpenImageIO writing the spec that WriteExr describes.
+        OIIO::ImageSpec spec(image.width, image.height, int(image.channels.size()),
+                             OIIO::TypeDesc::FLOAT);
+        spec.x = image.originX, spec.y = image.originY;
+        spec.full_width = image.fullWidth, spec.full_height = image.fullHeight;
+        spec.channelnames = image.channels;
+        spec.alpha_channel = -1;
+        spec.attribute("compression", "zip");
+        spec.attribute("Software", "tessera 0.1.0");
+        spec.attribute("tessera:spp", 7);
+        spec.attribute("tessera:renderSeconds", 0.125f);
+        spec.attribute("tessera:sampler", "sobol");
+        spec.attribute("tessera:seed", "42");
+        auto out = OIIO::ImageOutput::create(theirs);
+        ASSERT_TRUE(out && out->open(theirs, spec));
+        ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()));
+        ASSERT_TRUE(out->close());
+    }
+    auto read = [](const std::string& path, OIIO::ImageSpec* spec, std::vector<float>* px) {
+        auto in = OIIO::ImageInput::open(path);
+        ASSERT_TRUE(in) << OIIO::geterror();
+        *spec = in->spec();
+        px->resize(size_t(spec->width) * spec->height * spec->nchannels);
+        ASSERT_TRUE(in->read_image(0, 0, 0, spec->nchannels, OIIO::TypeDesc::FLOAT, px->data()));
+    };
+    OIIO::ImageSpec a, b;
+    std::vector<float> pa, pb;
+    read(ours, &a, &pa);
+    read(theirs, &b, &pb);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_EQ(a.full_x, b.full_x);
+    EXPECT_EQ(a.full_width, b.full_width);
+    EXPECT_EQ(a.full_height, b.full_height);
+    EXPECT_EQ(a.format, b.format);
+    EXPECT_EQ(a.channelnames, b.channelnames);
+    EXPECT_EQ(a.alpha_channel, b.alpha_channel);
+    EXPECT_EQ(pa, pb);
+    ASSERT_EQ(a.extra_attribs.size(), b.extra_attribs.size());
+    for (const OIIO::ParamValue& p : b.extra_attribs) {
+        const OIIO::ParamValue* q = a.find_attribute(p.name());
+        ASSERT_TRUE(q) << p.name();
+        EXPECT_EQ(q->type(), p.type()) << p.name();
+        if (p.name() != "DateTime") EXPECT_EQ(q->get_string(), p.get_string()) << p.name();
+    }
+    fs::remove(ours);
+    fs::remove(theirs);
+}
+
+// What the OpenEXR writer does not handle (here 8-bit pixels) still goes to OpenImageIO.
+TEST(ImageIo, ExrOfAnotherPixelTypeGoesThroughOpenImageIo) {
+    namespace io = tessera::imageio;
+    const std::string path = TempPath("bytes.exr");
+    std::string error;
+    auto out = io::CreateOutput(path, &error);
+    ASSERT_TRUE(out) << error;
+    io::OutputSpec spec;
+    spec.width = 2, spec.height = 1, spec.nchannels = 3;
+    spec.format = io::PixelType::UInt8;
+    const uint8_t px[6] = {0, 51, 102, 153, 204, 255};
+    ASSERT_TRUE(out->open(path, spec) && out->WriteImage(io::PixelType::UInt8, px)) << out->geterror();
+    ASSERT_TRUE(out->close());
+    auto in = OIIO::ImageInput::open(path);
+    ASSERT_TRUE(in) << OIIO::geterror();
+    EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);  // OpenImageIO's choice for 8-bit EXR
+    std::vector<uint8_t> back(6);
+    ASSERT_TRUE(in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, back.data()));
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(back[i], px[i]) << i;
+    in->close();
+    fs::remove(path);
 }
 
 TEST(ImageIo, PngIsSrgbEncodedWithExposure) {

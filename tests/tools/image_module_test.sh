@@ -12,7 +12,12 @@ rm -rf "$work"
 mkdir -p "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# 1. No OpenImageIO in commands without images; loaded when an image is written.
+room="$(dirname "$0")/../renderer/data/room.gltf"
+# 1. No OpenImageIO in commands without images; loaded when an image is written, but for EXR
+#    (OpenEXR in the command itself).
+LD_DEBUG=files "$tool" render "$room" --spp 1 --res 8x8 -o "$work/e.exr" 2>"$work/ld.txt" >/dev/null
+! grep -q 'libOpenImageIO\|tessera-imageio' "$work/ld.txt" || fail "render -o .exr loads OpenImageIO"
+test -s "$work/e.exr" || fail "no EXR written"
 LD_DEBUG=files "$tool" samplers list >/dev/null 2>"$work/ld.txt"
 ! grep -q 'libOpenImageIO' "$work/ld.txt" || fail "samplers list loads OpenImageIO"
 LD_DEBUG=files "$tool" points gen -m jitter -n 16 -o "$work/a.txt" -q 2>"$work/ld.txt"
@@ -46,10 +51,13 @@ check_error() {  # name of the case, file that must not exist, command...
 mkdir -p "$work/out"
 check_error "missing module, --png" "$work/out/c.png" \
     "$work/alone/tessera" points gen -m jitter -n 16 -o "$work/out/c.txt" --png "$work/out/c.png" -q
-check_error "missing module, render" "$work/out/r.exr" \
-    "$work/alone/tessera" render "$(dirname "$0")/../renderer/data/room.gltf" --spp 1 \
-    --res 8x8 -o "$work/out/r.exr"
+check_error "missing module, render" "$work/out/r.png" \
+    "$work/alone/tessera" render "$room" --spp 1 --res 8x8 -o "$work/out/r.exr" -o "$work/out/r.png"
+test ! -e "$work/out/r.exr" || fail "missing module, render: rendered before failing"
 grep -q 'not found (looked in' "$work/err.txt" || fail "the message does not say where it looked"
+"$work/alone/tessera" render "$room" --spp 1 --res 8x8 -o "$work/out/s.exr" >/dev/null 2>&1 ||
+    fail "render -o .exr needs the module"
+test -s "$work/out/s.exr" || fail "render -o .exr without the module wrote nothing"
 # A file that is not the module.
 echo "not a shared object" >"$work/alone/tessera-imageio.so"
 check_error "broken module" "$work/out/d.png" \

@@ -10,6 +10,8 @@
 //
 // The types mirror the small part of OpenImageIO's ImageInput / ImageOutput / ImageBufAlgo that
 // the project uses, and the module calls exactly those, so files are the same bytes as before.
+// One exception: EXR files are written by OpenEXR in the loader itself (no module, no
+// OpenImageIO; ~0.25 s less CPU per render), with the header OpenImageIO would write.
 // Errors: functions return null / false and set *error to one line; none throw.
 
 #include <memory>
@@ -108,6 +110,9 @@ std::unique_ptr<ImageInput> OpenMemoryInput(const unsigned char* data, size_t si
                                             const std::string& name, std::string* error);
 // A writer for the format of `path`'s extension; null (with *error) if there is none.
 std::unique_ptr<ImageOutput> CreateOutput(const std::string& path, std::string* error);
+// Whether writing `path` needs the module: every format but EXR (written with OpenEXR here,
+// unless a spec asks for what only OpenImageIO does, see exr_output.h).
+bool NeedsModuleToWrite(const std::string& path);
 // A canvas of width x height RGB pixels (draw Fill first).
 std::unique_ptr<Canvas> CreateCanvas(int width, int height, std::string* error);
 
