@@ -38,17 +38,28 @@ struct AlbedoTable {
 
     AlbedoTable() {
         constexpr int n = kTableSamplesPerAxis;
+        // The quadrature's r = sqrt(u.x) and cos, sin of phi = 2 pi u.y, once per grid line
+        // (the same values SampleVisibleNormal(wo, alpha, u) computes per call).
+        std::array<float, n> r, cosPhi, sinPhi;
+        for (int k = 0; k < n; ++k) {
+            glm::vec2 u((k + 0.5f) / n, (k + 0.5f) / n);
+            float phi = 2.0f * kPi * u.y;
+            r[k] = std::sqrt(u.x);
+            cosPhi[k] = std::cos(phi);
+            sinPhi[k] = std::sin(phi);
+        }
         for (int ri = 0; ri < kTableSize; ++ri) {
             float alpha = AlphaFromRoughness(float(ri) / (kTableSize - 1));
             for (int mi = 0; mi < kTableSize; ++mi) {
                 float mu = std::max(MuOfIndex(float(mi)), 1e-5f);
                 glm::vec3 wo(std::sqrt(std::max(0.0f, 1.0f - mu * mu)), 0.0f, mu);
                 float lambdaO = ggx::Lambda(wo, alpha);
+                const ggx::VisibleNormalFrame frame = ggx::MakeVisibleNormalFrame(wo, alpha);
                 double a = 0.0, b = 0.0;
                 for (int j = 0; j < n; ++j) {
                     for (int i = 0; i < n; ++i) {
-                        glm::vec2 u((i + 0.5f) / n, (j + 0.5f) / n);
-                        glm::vec3 h = ggx::SampleVisibleNormal(wo, alpha, u);
+                        glm::vec3 h = ggx::SampleVisibleNormal(frame, alpha, r[i], cosPhi[j],
+                                                               sinPhi[j]);
                         float c = glm::dot(wo, h);
                         glm::vec3 wi = 2.0f * c * h - wo;
                         if (wi.z <= 0.0f || c <= 0.0f) continue;
@@ -104,20 +115,30 @@ float Lambda(const glm::vec3& w, float alpha) {
     return 0.5f * (std::sqrt(1.0f + alpha * alpha * tan2) - 1.0f);
 }
 
-glm::vec3 SampleVisibleNormal(const glm::vec3& wo, float alpha, glm::vec2 u) {
-    glm::vec3 vh = glm::normalize(glm::vec3(alpha * wo.x, alpha * wo.y, wo.z));
-    float lensq = vh.x * vh.x + vh.y * vh.y;
-    glm::vec3 t1 = lensq > 0.0f ? glm::vec3(-vh.y, vh.x, 0.0f) / std::sqrt(lensq)
-                                : glm::vec3(1.0f, 0.0f, 0.0f);
-    glm::vec3 t2 = glm::cross(vh, t1);
-    float r = std::sqrt(u.x);
-    float phi = 2.0f * kPi * u.y;
-    float p1 = r * std::cos(phi);
-    float p2 = r * std::sin(phi);
-    float s = 0.5f * (1.0f + vh.z);
-    p2 = (1.0f - s) * std::sqrt(std::max(0.0f, 1.0f - p1 * p1)) + s * p2;
-    glm::vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2)) * vh;
+VisibleNormalFrame MakeVisibleNormalFrame(const glm::vec3& wo, float alpha) {
+    VisibleNormalFrame f;
+    f.vh = glm::normalize(glm::vec3(alpha * wo.x, alpha * wo.y, wo.z));
+    float lensq = f.vh.x * f.vh.x + f.vh.y * f.vh.y;
+    f.t1 = lensq > 0.0f ? glm::vec3(-f.vh.y, f.vh.x, 0.0f) / std::sqrt(lensq)
+                        : glm::vec3(1.0f, 0.0f, 0.0f);
+    f.t2 = glm::cross(f.vh, f.t1);
+    f.s = 0.5f * (1.0f + f.vh.z);
+    return f;
+}
+
+glm::vec3 SampleVisibleNormal(const VisibleNormalFrame& f, float alpha, float r, float cosPhi,
+                              float sinPhi) {
+    float p1 = r * cosPhi;
+    float p2 = r * sinPhi;
+    p2 = (1.0f - f.s) * std::sqrt(std::max(0.0f, 1.0f - p1 * p1)) + f.s * p2;
+    glm::vec3 nh = p1 * f.t1 + p2 * f.t2 + std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2)) * f.vh;
     return glm::normalize(glm::vec3(alpha * nh.x, alpha * nh.y, std::max(1e-6f, nh.z)));
+}
+
+glm::vec3 SampleVisibleNormal(const glm::vec3& wo, float alpha, glm::vec2 u) {
+    float phi = 2.0f * kPi * u.y;
+    return SampleVisibleNormal(MakeVisibleNormalFrame(wo, alpha), alpha, std::sqrt(u.x),
+                               std::cos(phi), std::sin(phi));
 }
 
 float FresnelDielectric(float cosThetaI, float eta) {

@@ -112,6 +112,15 @@ float D(const glm::vec3& h, float alpha);
 float Lambda(const glm::vec3& w, float alpha);
 // Visible-normal sample (Heitz 2018) for wo.z > 0.
 glm::vec3 SampleVisibleNormal(const glm::vec3& wo, float alpha, glm::vec2 u);
+// The same in two steps, for many samples of one wo (the albedo table): what depends on wo
+// only, then a sample from r = sqrt(u.x) and phi = 2 pi u.y. Same arithmetic, same bits.
+struct VisibleNormalFrame {
+    glm::vec3 vh, t1, t2;  // wo in the hemisphere configuration, and two tangents
+    float s;               // 0.5 (1 + vh.z)
+};
+VisibleNormalFrame MakeVisibleNormalFrame(const glm::vec3& wo, float alpha);
+glm::vec3 SampleVisibleNormal(const VisibleNormalFrame& frame, float alpha, float r, float cosPhi,
+                              float sinPhi);
 // Unpolarised Fresnel reflectance of a dielectric interface for cosThetaI (negative: from
 // inside) and relative IOR eta (inside over outside); 1 under total internal reflection.
 float FresnelDielectric(float cosThetaI, float eta);
