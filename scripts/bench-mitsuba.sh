@@ -113,8 +113,9 @@ mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
   --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
 
-# --- references for --mse (made once per scene and settings, with the native instruction set)
-REF_TAG="$name-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP"
+# --- references for --mse (made once per scene and settings, with the native instruction set;
+# the scene file's checksum in the name: an edited scene gets new references)
+REF_TAG="$name-$(cksum <"$SCENE" | cut -d' ' -f1)-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP"
 T_REF="$OUT/ref/tessera-$REF_TAG.exr"
 M_REF="$OUT/ref/mitsuba-$REF_TAG.exr"
 if [[ "$MSE" == 1 ]]; then

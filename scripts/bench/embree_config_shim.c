@@ -46,8 +46,8 @@ static Device Forward(const char* symbol, void* self, const char* config) {
         next = (NewDevice)s.found;
     }
     if (!next) {
-        fprintf(stderr, "embree_config_shim: %s not found\n", symbol);
-        abort();
+        fprintf(stderr, "embree_config_shim: %s not found in any loaded library\n", symbol);
+        exit(1);
     }
     const char* extra = getenv("EMBREE_SHIM_CONFIG");
     if (!extra || !*extra) return next(config);
