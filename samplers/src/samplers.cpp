@@ -173,7 +173,9 @@ class HaltonSampler final : public SamplerBase<HaltonSampler> {
 class SobolSampler final : public SamplerBase<SobolSampler> {
   public:
     explicit SobolSampler(const SamplerOptions& o)
-        : SamplerBase(o), mask_(PermutationMask(static_cast<uint32_t>(spp_))) {}
+        : SamplerBase(o),
+          mask_(PermutationMask(static_cast<uint32_t>(spp_))),
+          chunked_(spp_ <= kMaxChunkedCount && mask_ + 1 == static_cast<uint32_t>(spp_)) {}
     std::string Name() const override { return "sobol"; }
     // The image sample's position in the pixel's set, once per image sample instead of one
     // integer division per dimension.
@@ -182,6 +184,12 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         if (cachedPixelHash_ != pixelHash_) {  // another pixel: its dimension hashes differ
             cachedPixelHash_ = pixelHash_;
             cachedDimensions_ = 0;
+            chunkX_ = chunkY_ = 0;
+        }
+        const uint32_t chunk = index_ & ~uint32_t(kShuffledSobolBlock - 1);
+        if (chunk != chunkFirst_) {  // the next 16 image samples: their values differ
+            chunkFirst_ = chunk;
+            chunkX_ = chunkY_ = 0;
         }
     }
     void SetPixelSampleCount(int n) override {
@@ -189,11 +197,16 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         UpdateIndex();
     }
     float Sample1D(int d) const {
+        if (Chunked(d)) return Chunk(d, 0)[index_ - chunkFirst_];
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
         return FixedToUnitFloat(FastOwenSobol32(index, 0, uint32_t(h >> 32)));
     }
     Point2f Sample2D(int d) const {
+        if (Chunked(d)) {
+            const uint32_t k = index_ - chunkFirst_;
+            return {Chunk(d, 0)[k], Chunk(d, 1)[k]};
+        }
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
         // A third 32-bit seed from the same hash: the high half of an odd multiple.
@@ -203,6 +216,28 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     }
 
   private:
+    // Without splitting, for a power-of-two count up to kMaxChunkedCount: the values of a
+    // dimension computed for 16 image samples of the pixel at once on first use
+    // (ShuffledFastOwenSobolBlock), then looked up by the others. The same values as the computation one at
+    // a time below; image samples come in order, so a chunk is filled once.
+    static constexpr int kMaxChunkedCount = 256;
+    bool Chunked(int d) const {
+        return chunked_ && count_ == spp_ && d < kCachedDimensions && !Split(d);
+    }
+    const float* Chunk(int d, int axis) const {
+        const uint64_t bit = uint64_t(1) << d;
+        uint64_t& done = axis == 0 ? chunkX_ : chunkY_;
+        float* values = chunk_[d][axis];
+        if (!(done & bit)) {
+            const uint64_t h = PixelDimensionHash(d);
+            const uint32_t scramble =
+                axis == 0 ? uint32_t(h >> 32) : static_cast<uint32_t>((h * kGolden2) >> 32);
+            ShuffledFastOwenSobolBlock(values, axis, chunkFirst_, mask_, uint32_t(h), scramble);
+            done |= bit;
+        }
+        return values;
+    }
+
     // DimensionHash(d), kept per pixel for the first 64 dimensions: every image sample of a
     // pixel draws the same dimensions with the same hashes (unless split independently,
     // where the hash takes the sample too).
@@ -240,6 +275,10 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     uint64_t cachedPixelHash_ = 0;             // the pixel hash the cache belongs to
     mutable uint64_t cachedDimensions_ = 0;    // bit d: dimensionHash_[d] is valid
     mutable uint64_t dimensionHash_[kCachedDimensions] = {};
+    bool chunked_;                 // spp_ a power of two <= kMaxChunkedCount
+    uint32_t chunkFirst_ = ~0u;    // first image sample of the chunk in chunk_
+    mutable uint64_t chunkX_ = 0, chunkY_ = 0;  // bit d: chunk_[d][axis] is valid
+    mutable float chunk_[kCachedDimensions][2][kShuffledSobolBlock] = {};
 };
 
 // ---- zsobol -------------------------------------------------------------------------------

@@ -229,6 +229,34 @@ TEST(Sobol, FastOwenSobol32MatchesComposition) {
             EXPECT_EQ(FastOwenSobol32(i, d, 99), FastOwenScramble32(Sobol32(i, d), 99));
 }
 
+// The vectorised block (whichever clone this CPU runs) against the scalar primitives it
+// stands for, value by value, for every power-of-two count it accepts and every block start.
+TEST(Sobol, ShuffledBlockMatchesScalarComposition) {
+    uint64_t state = 12345;
+    int compared = 0;
+    for (uint32_t n = 1; n <= 256; n *= 2) {
+        for (int trial = 0; trial < 8; ++trial) {
+            state = MixBits(state + 0x9e3779b97f4a7c15ull);
+            const uint32_t permutationSeed = uint32_t(state), scrambleSeed = uint32_t(state >> 32);
+            for (int d = 0; d < 2; ++d) {
+                for (uint32_t first = 0; first < n; first += kShuffledSobolBlock) {
+                    float block[kShuffledSobolBlock];
+                    ShuffledFastOwenSobolBlock(block, d, first, n - 1, permutationSeed,
+                                               scrambleSeed);
+                    for (uint32_t k = 0; k < uint32_t(kShuffledSobolBlock) && first + k < n; ++k) {
+                        const uint32_t index = PermutationElement(first + k, n, permutationSeed);
+                        const float expected =
+                            FixedToUnitFloat(FastOwenSobol32(index, d, scrambleSeed));
+                        ASSERT_EQ(block[k], expected) << "n " << n << " d " << d << " i " << first + k;
+                        ++compared;
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(compared, 2 * 8 * 511);
+}
+
 TEST(Sobol, Index64AgreesBelow2To32) {
     for (uint32_t i : {0u, 1u, 77u, 123456u, 0xffffffffu})
         for (int d = 0; d < 2; ++d) EXPECT_EQ(Sobol32Index64(i, d), Sobol32(i, d));

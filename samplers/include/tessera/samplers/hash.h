@@ -56,35 +56,46 @@ inline uint32_t PermutationMask(uint32_t n) {
     return w;
 }
 
+// One step of PermutationElement's cycle walk: a bijection on the bits under mask w (the
+// result is <= w), chosen by the seed p.
+inline uint32_t PermutationStep(uint32_t i, uint32_t w, uint32_t p) {
+    i ^= p;
+    i *= 0xe170893du;
+    i ^= p >> 16;
+    i ^= (i & w) >> 4;
+    i ^= p >> 8;
+    i *= 0x0929eb3fu;
+    i ^= p >> 23;
+    i ^= (i & w) >> 1;
+    i *= 1u | p >> 27;
+    i *= 0x6935fa69u;
+    i ^= (i & w) >> 11;
+    i *= 0x74dcb303u;
+    i ^= (i & w) >> 2;
+    i *= 0x9e501cc3u;
+    i ^= (i & w) >> 2;
+    i *= 0xc860a3dfu;
+    i &= w;
+    i ^= i >> 5;
+    return i;
+}
+
+// PermutationElement(i, n, seed) for n a power of two (w = n - 1): a single step, no walk and
+// no branch, so that loops over i vectorise.
+inline uint32_t PermutationElementPow2(uint32_t i, uint32_t w, uint32_t seed) {
+    return (PermutationStep(i, w, seed) + seed) & w;
+}
+
 // PermutationElement(i, n, seed) with w = PermutationMask(n) computed once by the caller (a
 // sampler asks for many elements of permutations of the same length).
 inline uint32_t PermutationElementMasked(uint32_t i, uint32_t n, uint32_t w, uint32_t seed) {
     // Each step is a bijection on the low bits under mask w, so walking the cycle until the
     // value is < n gives a permutation of 0..n-1.
-    const uint32_t p = seed;
-    do {
-        i ^= p;
-        i *= 0xe170893du;
-        i ^= p >> 16;
-        i ^= (i & w) >> 4;
-        i ^= p >> 8;
-        i *= 0x0929eb3fu;
-        i ^= p >> 23;
-        i ^= (i & w) >> 1;
-        i *= 1u | p >> 27;
-        i *= 0x6935fa69u;
-        i ^= (i & w) >> 11;
-        i *= 0x74dcb303u;
-        i ^= (i & w) >> 2;
-        i *= 0x9e501cc3u;
-        i ^= (i & w) >> 2;
-        i *= 0xc860a3dfu;
-        i &= w;
-        i ^= i >> 5;
-    } while (i >= n);
-    // Final rotation by p: a mask for powers of two (the usual sample counts) avoids a division.
-    if (w + 1 == n) return (i + p) & w;
-    uint32_t r = i + p % n;  // < 2n
+    if (w + 1 == n) return PermutationElementPow2(i, w, seed);
+    do i = PermutationStep(i, w, seed);
+    while (i >= n);
+    // Final rotation by the seed (for powers of two a mask, above).
+    uint32_t r = i + seed % n;  // < 2n
     return r >= n ? r - n : r;
 }
 
