@@ -16,6 +16,14 @@ inline glm::vec2 Get2(samplers::Sampler& s) {
     return {p.x, p.y};
 }
 
+// The lobe choice of a BSDF sample: one dimension, drawn only if the BSDF reads it (skipped
+// otherwise, which leaves every later dimension, and so the image, as it was).
+inline float LobeSample(const Bsdf& bsdf, samplers::Sampler& s) {
+    if (bsdf.ChoosesLobe()) return s.Get1D();
+    s.SkipDimensions(1);
+    return 0.0f;
+}
+
 inline Ray SpawnRay(const SurfaceHit& hit, const glm::vec3& dir) {
     Ray r;
     r.o = OffsetRayOrigin(hit.p, hit.pError, hit.ng, dir);
@@ -141,7 +149,7 @@ glm::vec3 DirectLighting(const SceneContext& c, const SurfaceHit& hit, const Sha
         L += ld / float(nL);
     }
     for (int i = 0; i < nB; ++i) {
-        float uLobe = s.Get1D();
+        const float uLobe = LobeSample(sp.bsdf, s);
         glm::vec2 u = Get2(s);
         BsdfSample bs;
         if (!sp.bsdf.Sample(woL, uLobe, u, &bs)) continue;
@@ -281,7 +289,7 @@ class PathIntegrator final : public Integrator {
             }
             L += beta * Ld;
 
-            float uLobe = s.Get1D();
+            const float uLobe = LobeSample(sp.bsdf, s);
             glm::vec2 uB = Get2(s);
             BsdfSample bs;
             if (!sp.bsdf.Sample(woL, uLobe, uB, &bs)) break;

@@ -80,6 +80,7 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
     std::atomic<uint64_t> totalSamples{0}, totalRays{0}, totalShadowRays{0}, totalDiscarded{0};
     std::atomic<size_t> tilesDone{0};
     const bool aovs = filmOptions.aovs;
+    const bool usesLens = camera.UsesLensSample();
 
     auto renderTile = [&](size_t index) {
         EnableFlushDenormals();
@@ -97,7 +98,12 @@ bool Render(const Scene& scene, const RenderOptions& options, const samplers::Sa
                     s->StartPixelSample(pixel, i);
                     samplers::Point2f offset = s->GetPixel2D();
                     samplers::Point2f pFilm = samplers::PixelToFilm(pixel, offset);
-                    samplers::Point2f lens = s->Get2D();
+                    // The lens pair is drawn (or skipped) either way: dimensions stay put.
+                    samplers::Point2f lens{0.5f, 0.5f};
+                    if (usesLens)
+                        lens = s->Get2D();
+                    else
+                        s->SkipDimensions(2);
                     Ray ray = camera.Generate(pFilm, glm::vec2(lens.x, lens.y));
                     aov = SampleAovs();
                     glm::vec3 L = integrator->Li(ray, *s, &rays, aovs ? &aov : nullptr);

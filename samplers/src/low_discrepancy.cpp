@@ -30,35 +30,44 @@ constexpr ReversedSobol1Table kReversedSobol1 = MakeReversedSobol1Table();
 }  // namespace detail
 
 namespace {
-template <int kDimension>
-inline void ShuffledFastOwenSobolBlock(float* out, uint32_t first, uint32_t w,
-                                       uint32_t permutationSeed, uint32_t scrambleSeed) {
+// FixedToUnitFloat without its count of leading zeros (which does not vectorise): smearing
+// the top bit down gives the bits below the top 24 significant ones as smear >> 24.
+inline float FixedToUnitFloatSmeared(uint32_t v) {
+    uint32_t smear = v | v >> 1;
+    smear |= smear >> 2;
+    smear |= smear >> 4;
+    smear |= smear >> 8;
+    smear |= smear >> 16;
+    v &= ~(smear >> 24);
+    return static_cast<float>(v) * 0x1p-32f;
+}
+
+template <bool kBoth>
+inline void ShuffledFastOwenSobolBlock(float* x, float* y, uint32_t first, uint32_t w,
+                                       uint32_t permutationSeed, uint32_t scrambleX,
+                                       uint32_t scrambleY) {
     for (uint32_t k = 0; k < kShuffledSobolBlock; ++k) {
         const uint32_t index = PermutationElementPow2(first + k, w, permutationSeed);
-        // index <= w < 256: one byte of the table (detail::ReversedSobol1 without its branch).
-        const uint32_t sobol = kDimension == 0 ? index : detail::kReversedSobol1.bytes[0][index];
-        uint32_t v = ReverseBits32(detail::LaineKarrasPermutation(sobol, scrambleSeed));
-        // FixedToUnitFloat without its count of leading zeros: smearing the top bit down gives
-        // the bits below the top 24 significant ones as smear >> 24.
-        uint32_t smear = v | v >> 1;
-        smear |= smear >> 2;
-        smear |= smear >> 4;
-        smear |= smear >> 8;
-        smear |= smear >> 16;
-        v &= ~(smear >> 24);
-        out[k] = static_cast<float>(v) * 0x1p-32f;
+        x[k] = FixedToUnitFloatSmeared(
+            ReverseBits32(detail::LaineKarrasPermutation(index, scrambleX)));
+        if (kBoth) {
+            // index <= w < 256: one byte of the table (detail::ReversedSobol1 without its branch).
+            const uint32_t sobol1 = detail::kReversedSobol1.bytes[0][index];
+            y[k] = FixedToUnitFloatSmeared(
+                ReverseBits32(detail::LaineKarrasPermutation(sobol1, scrambleY)));
+        }
     }
 }
 }  // namespace
 
-// A loop without branches: GCC vectorises it, 8 lanes wide in the AVX2 clone.
+// Loops without branches: GCC vectorises them, 8 lanes wide in the AVX2 clone.
 __attribute__((target_clones("avx2", "default"))) void ShuffledFastOwenSobolBlock(
-    float* out, int dimension, uint32_t first, uint32_t w, uint32_t permutationSeed,
-    uint32_t scrambleSeed) {
-    if (dimension == 0)
-        ShuffledFastOwenSobolBlock<0>(out, first, w, permutationSeed, scrambleSeed);
+    float* x, float* y, uint32_t first, uint32_t w, uint32_t permutationSeed,
+    uint32_t scrambleX, uint32_t scrambleY) {
+    if (y)
+        ShuffledFastOwenSobolBlock<true>(x, y, first, w, permutationSeed, scrambleX, scrambleY);
     else
-        ShuffledFastOwenSobolBlock<1>(out, first, w, permutationSeed, scrambleSeed);
+        ShuffledFastOwenSobolBlock<false>(x, y, first, w, permutationSeed, scrambleX, scrambleY);
 }
 
 double RadicalInverse(int base, uint64_t a) {

@@ -90,6 +90,7 @@ class SamplerBase : public Sampler {
     }
     void SetPixelSampleCount(int n) override { countOverride_ = std::max(n, 1); }
     int CurrentDimension() const override { return dimension_; }
+    void SkipDimensions(int n) override { dimension_ += std::max(n, 0); }
     void StartSplit(int split, int splits, int dimension, SplitMode mode) override {
         splits_ = std::max(splits, 1);
         split_ = Mod(split, splits_);

@@ -197,7 +197,7 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         UpdateIndex();
     }
     float Sample1D(int d) const {
-        if (Chunked(d)) return Chunk(d, 0)[index_ - chunkFirst_];
+        if (Chunked(d)) return Chunk(d, false)[0][index_ - chunkFirst_];
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
         return FixedToUnitFloat(FastOwenSobol32(index, 0, uint32_t(h >> 32)));
@@ -205,7 +205,8 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     Point2f Sample2D(int d) const {
         if (Chunked(d)) {
             const uint32_t k = index_ - chunkFirst_;
-            return {Chunk(d, 0)[k], Chunk(d, 1)[k]};
+            const auto& xy = Chunk(d, true);
+            return {xy[0][k], xy[1][k]};
         }
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
@@ -224,18 +225,19 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     bool Chunked(int d) const {
         return chunked_ && count_ == spp_ && d < kCachedDimensions && !Split(d);
     }
-    const float* Chunk(int d, int axis) const {
+    // The chunk's x values of dimension d ([0]), and its y values ([1]) too if `both`.
+    using ChunkValues = float[2][kShuffledSobolBlock];
+    const ChunkValues& Chunk(int d, bool both) const {
         const uint64_t bit = uint64_t(1) << d;
-        uint64_t& done = axis == 0 ? chunkX_ : chunkY_;
-        float* values = chunk_[d][axis];
-        if (!(done & bit)) {
+        if (!(chunkX_ & bit) || (both && !(chunkY_ & bit))) {
             const uint64_t h = PixelDimensionHash(d);
-            const uint32_t scramble =
-                axis == 0 ? uint32_t(h >> 32) : static_cast<uint32_t>((h * kGolden2) >> 32);
-            ShuffledFastOwenSobolBlock(values, axis, chunkFirst_, mask_, uint32_t(h), scramble);
-            done |= bit;
+            const uint32_t scrambleY = static_cast<uint32_t>((h * kGolden2) >> 32);
+            ShuffledFastOwenSobolBlock(chunk_[d][0], both ? chunk_[d][1] : nullptr, chunkFirst_,
+                                       mask_, uint32_t(h), uint32_t(h >> 32), scrambleY);
+            chunkX_ |= bit;
+            if (both) chunkY_ |= bit;
         }
-        return values;
+        return chunk_[d];
     }
 
     // DimensionHash(d), kept per pixel for the first 64 dimensions: every image sample of a
@@ -277,8 +279,8 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
     mutable uint64_t dimensionHash_[kCachedDimensions] = {};
     bool chunked_;                 // spp_ a power of two <= kMaxChunkedCount
     uint32_t chunkFirst_ = ~0u;    // first image sample of the chunk in chunk_
-    mutable uint64_t chunkX_ = 0, chunkY_ = 0;  // bit d: chunk_[d][axis] is valid
-    mutable float chunk_[kCachedDimensions][2][kShuffledSobolBlock] = {};
+    mutable uint64_t chunkX_ = 0, chunkY_ = 0;  // bit d: chunk_[d][0] (x), chunk_[d][1] (y) valid
+    mutable ChunkValues chunk_[kCachedDimensions] = {};
 };
 
 // ---- zsobol -------------------------------------------------------------------------------
@@ -529,6 +531,7 @@ class CombinedSampler final : public Sampler {
     Point2f Get2D() override { return rest_->Get2D(); }
     Point2f GetPixel2D() override { return pixel_->GetPixel2D(); }
     int CurrentDimension() const override { return rest_->CurrentDimension(); }
+    void SkipDimensions(int n) override { rest_->SkipDimensions(n); }
     void StartSplit(int split, int splits, int dimension, SplitMode mode) override {
         rest_->StartSplit(split, splits, dimension, mode);
     }

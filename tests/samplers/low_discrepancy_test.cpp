@@ -238,16 +238,19 @@ TEST(Sobol, ShuffledBlockMatchesScalarComposition) {
         for (int trial = 0; trial < 8; ++trial) {
             state = MixBits(state + 0x9e3779b97f4a7c15ull);
             const uint32_t permutationSeed = uint32_t(state), scrambleSeed = uint32_t(state >> 32);
-            for (int d = 0; d < 2; ++d) {
+            for (bool both : {false, true}) {
                 for (uint32_t first = 0; first < n; first += kShuffledSobolBlock) {
-                    float block[kShuffledSobolBlock];
-                    ShuffledFastOwenSobolBlock(block, d, first, n - 1, permutationSeed,
-                                               scrambleSeed);
+                    float x[kShuffledSobolBlock], y[kShuffledSobolBlock];
+                    ShuffledFastOwenSobolBlock(x, both ? y : nullptr, first, n - 1,
+                                               permutationSeed, scrambleSeed, ~scrambleSeed);
                     for (uint32_t k = 0; k < uint32_t(kShuffledSobolBlock) && first + k < n; ++k) {
                         const uint32_t index = PermutationElement(first + k, n, permutationSeed);
-                        const float expected =
-                            FixedToUnitFloat(FastOwenSobol32(index, d, scrambleSeed));
-                        ASSERT_EQ(block[k], expected) << "n " << n << " d " << d << " i " << first + k;
+                        ASSERT_EQ(x[k], FixedToUnitFloat(FastOwenSobol32(index, 0, scrambleSeed)))
+                            << "n " << n << " i " << first + k;
+                        if (both)
+                            ASSERT_EQ(y[k],
+                                      FixedToUnitFloat(FastOwenSobol32(index, 1, ~scrambleSeed)))
+                                << "n " << n << " i " << first + k;
                         ++compared;
                     }
                 }

@@ -147,6 +147,17 @@ TEST_P(EverySampler, ConsistentValues) {
         Point2f five = s->Get2D();
         EXPECT_EQ(five.x, forward[0][5]);
         EXPECT_EQ(five.y, forward[0][6]);
+        // SkipDimensions moves past dimensions without changing the ones after them: skip 2
+        // and 1 where SampleValues draws dims 2,3 by Get2D and 4 by Get1D.
+        for (int i = 0; i < n; ++i) {
+            s->StartPixelSample(p, i);
+            s->SkipDimensions(2);
+            EXPECT_EQ(s->CurrentDimension(), 4);
+            s->SkipDimensions(1);
+            Point2f next = s->Get2D();
+            EXPECT_EQ(next.x, forward[i][5]) << "sample " << i;
+            EXPECT_EQ(next.y, forward[i][6]) << "sample " << i;
+        }
         // A fresh sampler from the same options agrees too.
         auto fresh = Make(GetParam(), 16);
         EXPECT_EQ(SampleValues(*fresh, p, n - 1), forward[n - 1]);

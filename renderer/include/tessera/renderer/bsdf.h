@@ -71,6 +71,9 @@ class Bsdf {
         return (hasSpecular_ || hasDiffuse_) ? EvalOpaque(wo, wi) : glm::vec3(0.0f);
     }
 
+    // Whether Sample reads uLobe: not for a single lobe (diffuse or specular alone, no
+    // transmission), whose callers may skip that sampler dimension.
+    bool ChoosesLobe() const { return trans_ > 0.0f || (hasDiffuse_ && hasSpecular_); }
     bool HasSpecular() const { return hasSpecular_; }
     bool HasTransmission() const { return trans_ > 0.0f; }
     bool ThinWalled() const { return thin_; }

@@ -36,6 +36,8 @@ class RenderCamera {
                const CameraOptions& options, std::string* error);
     // Ray through film position pFilm (pixels, y down) with lens sample uLens. Unit direction.
     Ray Generate(samplers::Point2f pFilm, glm::vec2 uLens) const;
+    // False for a pinhole or orthographic camera, whose rays ignore uLens.
+    bool UsesLensSample() const { return lensRadius_ > 0.0f; }
     const Camera& Parameters() const { return camera_; }
 
     // pbrt-v4's Camera::Approximate_dp_dxy, the texture footprint of every hit (not only of

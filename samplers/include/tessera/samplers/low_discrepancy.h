@@ -55,14 +55,15 @@ inline uint32_t FastOwenScramble32(uint32_t value, uint32_t seed);
 // folded away.
 inline uint32_t FastOwenSobol32(uint32_t index, int dimension, uint32_t seed);
 
-// Sixteen values of one dimension of a shuffled, scrambled Sobol sequence at once (the sobol
-// sampler's inner loop): out[k] = FixedToUnitFloat(FastOwenSobol32(PermutationElement(first + k,
-// w + 1, permutationSeed), dimension, scrambleSeed)) for k = 0..15 with first + k <= w, where
-// w + 1 is a power of two <= 256 (out[k] for first + k > w: unspecified). Vectorised, 8 lanes
-// wide on CPUs with AVX2.
+// Sixteen points of a shuffled, scrambled 2D Sobol sequence at once (the sobol sampler's inner
+// loop): for k = 0..15 with first + k <= w, where w + 1 is a power of two <= 256, and
+// i = PermutationElement(first + k, w + 1, permutationSeed),
+//   x[k] = FixedToUnitFloat(FastOwenSobol32(i, 0, scrambleX)),
+//   y[k] = FixedToUnitFloat(FastOwenSobol32(i, 1, scrambleY))   (unless y is nullptr).
+// Entries with first + k > w are unspecified. Vectorised, 8 lanes wide on CPUs with AVX2.
 constexpr int kShuffledSobolBlock = 16;
-void ShuffledFastOwenSobolBlock(float* out, int dimension, uint32_t first, uint32_t w,
-                                uint32_t permutationSeed, uint32_t scrambleSeed);
+void ShuffledFastOwenSobolBlock(float* x, float* y, uint32_t first, uint32_t w,
+                                uint32_t permutationSeed, uint32_t scrambleX, uint32_t scrambleY);
 
 // Sobol02 scrambled with FastOwenScramble32 instead (seed 0 = unscrambled).
 Point2d FastOwenSobol02(uint32_t index, uint64_t seed);

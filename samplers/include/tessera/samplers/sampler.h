@@ -72,6 +72,12 @@ class Sampler {
 
     // The dimension the next Get1D/Get2D will use.
     virtual int CurrentDimension() const = 0;
+    // Moves past n dimensions without using them (a pinhole camera's lens sample, the lobe
+    // choice of a one-lobe BSDF): the dimensions after them keep their values, so skipping
+    // and drawing give the same image, and a sampler need not compute what nobody reads.
+    virtual void SkipDimensions(int n) {
+        for (int k = 0; k < n; ++k) Get1D();
+    }
     // Integrator sample `split` of `splits` of the current image sample, from `dimension` on
     // (see the comment at the top). StartPixelSample ends splitting.
     virtual void StartSplit(int split, int splits, int dimension,
