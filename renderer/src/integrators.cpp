@@ -279,6 +279,14 @@ class PathIntegrator final : public Integrator {
 
             float uLight = s.Get1D();
             glm::vec2 uL = Get2(s);
+            const float uLobe = LobeSample(sp.bsdf, s);
+            glm::vec2 uB = Get2(s);
+            // The BSDF sample does not depend on the light sample: taken first, its arithmetic
+            // runs alongside the light sample's instead of after the shadow ray (the same
+            // values from the same dimensions).
+            BsdfSample bs;
+            const bool scattered = sp.bsdf.Sample(woL, uLobe, uB, &bs);
+
             float lightDistance = 0.0f;
             bool crosses = false;
             glm::vec3 Ld = SampleOneLight(c, hit, sp, woL, uLight, uL, 1.0f, 1.0f, rays,
@@ -289,10 +297,7 @@ class PathIntegrator final : public Integrator {
             }
             L += beta * Ld;
 
-            const float uLobe = LobeSample(sp.bsdf, s);
-            glm::vec2 uB = Get2(s);
-            BsdfSample bs;
-            if (!sp.bsdf.Sample(woL, uLobe, uB, &bs)) break;
+            if (!scattered) break;
             glm::vec3 wi = sp.frame.FromLocal(bs.wi);
             // The geometric side must agree with the shading side (reflection stays, a
             // transmitted direction goes through).
