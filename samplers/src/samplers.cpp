@@ -219,8 +219,8 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
   private:
     // Without splitting, for a power-of-two count up to kMaxChunkedCount: the values of a
     // dimension computed for 16 image samples of the pixel at once on first use
-    // (ShuffledFastOwenSobolBlock), then looked up by the others. The same values as the computation one at
-    // a time below; image samples come in order, so a chunk is filled once.
+    // (ShuffledFastOwenSobolBlock), then looked up by the others. The same values as the
+    // computation one at a time below; image samples come in order, so a chunk is filled once.
     static constexpr int kMaxChunkedCount = 256;
     bool Chunked(int d) const {
         return chunked_ && count_ == spp_ && d < kCachedDimensions && !Split(d);
