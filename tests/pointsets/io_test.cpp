@@ -41,6 +41,16 @@ TEST(PointSetIo, BadFilesNameFileAndLine) {
     EXPECT_NE(e.find("/nonexistent/x.txt"), std::string::npos);
 }
 
+// Found by fuzz_pointset: a coordinate like 8e302 was printed with %f, 300 digits in a message
+// that must stay one short line.
+TEST(PointSetIo, HugeCoordinateGivesAShortMessage) {
+    PointSetFile f;
+    std::string e;
+    EXPECT_FALSE(ParsePointSet("0.1 0.2\n8E302 0\n", "h.txt", &f, &e));
+    EXPECT_EQ(e.rfind("h.txt:2: point (8e+302, 0) is outside [0,1)^2", 0), 0u) << e;
+    EXPECT_LT(e.size(), 80u) << e;
+}
+
 // Found by fuzz_pointset: a count line beyond 2^63 (or NaN) was converted to an integer (UB).
 TEST(PointSetIo, CountsBeyondIntegersAndNanAreErrors) {
     PointSetFile f;

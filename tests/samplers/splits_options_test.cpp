@@ -209,6 +209,11 @@ TEST(CombineSamplers, ImagePlaneFromOneRestFromTheOther) {
             EXPECT_EQ(r.x, c.x);
             EXPECT_EQ(r.y, c.y);
             firstDims.insert(c.x);
+            // Skipping passes to the rest's sampler.
+            rest->SkipDimensions(1);
+            combined->SkipDimensions(1);
+            EXPECT_EQ(combined->CurrentDimension(), rest->CurrentDimension());
+            EXPECT_EQ(combined->Get1D(), rest->Get1D());
         }
     }
     // Sized for the pixel's real count: no value repeats (sobol would wrap at its own spp).

@@ -84,9 +84,12 @@ bool ParsePointSet(const std::string& text, const std::string& name, PointSetFil
         first = false;
         if (!ParseNumber(p, &y)) return fail("expected two numbers 'x y', got " + Excerpt(line));
         if (!OnlySpace(p)) return fail("extra text after 'x y': " + Excerpt(line));
-        if (!(x >= 0 && x < 1 && y >= 0 && y < 1))
-            return fail("point (" + std::to_string(x) + ", " + std::to_string(y) +
-                        ") is outside [0,1)^2");
+        if (!(x >= 0 && x < 1 && y >= 0 && y < 1)) {
+            // %g, not std::to_string's %f: a coordinate like 8e302 would print 300 digits.
+            char point[64];
+            std::snprintf(point, sizeof point, "(%.9g, %.9g)", x, y);
+            return fail(std::string("point ") + point + " is outside [0,1)^2");
+        }
         out.points.push_back({x, y});
     }
     if (declared >= 0 && (long long)out.points.size() != declared) {
