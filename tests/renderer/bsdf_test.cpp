@@ -286,6 +286,34 @@ TEST(Bsdf, SpecularZeroOrIorOneIsLambertian) {
     EXPECT_TRUE(Bsdf(base, 0.0f, 0.9f, 1.0f, glm::vec3(1.0f), 1.5f).HasSpecular());
 }
 
+// ChoosesLobe() false promises that Sample ignores uLobe (the integrators then skip that
+// sampler dimension): the same sample, bit for bit, whatever uLobe is. Where it is true,
+// some uLobe must change the sample, or the promise is too weak to be useful.
+TEST(Bsdf, SamplesIgnoreTheLobeValueExactlyWhenNoLobeIsChosen) {
+    for (const MaterialCase& m : Cases()) {
+        for (float transmission : {0.0f, 0.5f}) {
+            Bsdf bsdf(glm::vec3(0.6f), m.metallic, m.roughness, m.specular, glm::vec3(1.0f),
+                      m.ior, transmission, true);
+            Pcg32 rng(11);
+            bool differs = false;
+            for (int i = 0; i < 200; ++i) {
+                const float cosTheta = 0.05f + 0.9f * rng.NextFloat();
+                const glm::vec3 wo = Direction(cosTheta, 6.28f * rng.NextFloat());
+                const glm::vec2 u = rng.Next2D();
+                BsdfSample a, b;
+                const bool okA = bsdf.Sample(wo, 0.02f, u, &a);
+                const bool okB = bsdf.Sample(wo, 0.97f, u, &b);
+                const bool same = okA == okB && (!okA || (a.wi == b.wi && a.f == b.f &&
+                                                          a.pdf == b.pdf && a.eta == b.eta));
+                if (!bsdf.ChoosesLobe()) ASSERT_TRUE(same) << "metallic " << m.metallic
+                                                           << " roughness " << m.roughness;
+                differs = differs || !same;
+            }
+            if (bsdf.ChoosesLobe()) EXPECT_TRUE(differs) << "metallic " << m.metallic;
+        }
+    }
+}
+
 TEST(Bsdf, SmoothWhiteMetalReflectsAlmostEverything) {
     Bsdf bsdf(glm::vec3(1.0f), 1.0f, 0.05f);
     Estimate e = AlbedoBySampling(bsdf, Direction(0.7f, 0.0f), 20000, 2);
