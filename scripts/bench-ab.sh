@@ -22,8 +22,10 @@ SCENE="$ROOT/scenes/cornell-box/cornell_box.gltf"
 SETTINGS=(--res 256x256 --spp 32 --max-depth 5 --rr-depth 5 --threads 1)
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --runs) RUNS="$2"; shift 2 ;;
-    --scene) SCENE="$2"; shift 2 ;;
+    --runs|--scene)
+      [[ $# -ge 2 ]] || { echo "bench-ab.sh: $1 needs a value" >&2; exit 2; }
+      if [[ $1 == --runs ]]; then RUNS="$2"; else SCENE="$2"; fi
+      shift 2 ;;
     --) shift; SETTINGS=("$@"); break ;;
     *) echo "bench-ab.sh: unknown option '$1'" >&2; usage 2 >&2 ;;
   esac
@@ -43,8 +45,9 @@ for i in $(seq "$RUNS"); do
     bin="$A"; [[ $side == B ]] && bin="$B"
     out="$( { /usr/bin/time -f "PROCESS-CPU %U %S" "$bin" "${args[@]}" -o "$work/$side.exr"; } 2>&1 )" ||
       { echo "bench-ab.sh: $bin failed: $(grep -v -e '^PROCESS-CPU' -e '^Command exited' <<<"$out" | tail -1)" >&2; exit 1; }
-    loop="$(grep -o 'sample-loop CPU [0-9.]*' <<<"$out" | awk '{print $3}')"
+    loop="$(grep -o 'sample-loop CPU [0-9.]*' <<<"$out" | awk '{print $3}' || true)"
     proc="$(awk '/^PROCESS-CPU/ {print $2 + $3}' <<<"$out")"
+    [[ -n "$loop" ]] || { echo "bench-ab.sh: $bin printed no 'sample-loop CPU' (a build before it was added?)" >&2; exit 1; }
     if [[ $side == A ]]; then loopA+=("$loop"); procA+=("$proc"); else loopB+=("$loop"); procB+=("$proc"); fi
   done
   echo "run $i/$RUNS: sample loop A ${loopA[-1]} s, B ${loopB[-1]} s" >&2

@@ -61,20 +61,22 @@ MITSUBA_SPEC="${MITSUBA_SPEC:-mitsuba==3.9.1}"
 OUT="${BENCH_OUT:-out/bench}"
 
 usage() { sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit "${1:-0}"; }
+# The value of option $1 (exits with one line when it has none; set -e carries the exit out).
+arg() { [[ $# -ge 2 ]] || { echo "bench-mitsuba.sh: $1 needs a value" >&2; exit 2; }; printf '%s' "$2"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --scene) SCENE="$2"; shift 2 ;;
-    --res) RES="$2"; shift 2 ;;
-    --spp) SPP="$2"; shift 2 ;;
-    --max-depth) DEPTH="$2"; shift 2 ;;
-    --rr-depth) RR_DEPTH="$2"; shift 2 ;;
-    --threads) THREADS="$2"; shift 2 ;;
-    --runs) RUNS="$2"; shift 2 ;;
-    --variant) VARIANT="$2"; shift 2 ;;
-    --sampler) SAMPLER="$2"; shift 2 ;;
-    --isa) ISA="$2"; shift 2 ;;
+    --scene) SCENE="$(arg "$@")"; shift 2 ;;
+    --res) RES="$(arg "$@")"; shift 2 ;;
+    --spp) SPP="$(arg "$@")"; shift 2 ;;
+    --max-depth) DEPTH="$(arg "$@")"; shift 2 ;;
+    --rr-depth) RR_DEPTH="$(arg "$@")"; shift 2 ;;
+    --threads) THREADS="$(arg "$@")"; shift 2 ;;
+    --runs) RUNS="$(arg "$@")"; shift 2 ;;
+    --variant) VARIANT="$(arg "$@")"; shift 2 ;;
+    --sampler) SAMPLER="$(arg "$@")"; shift 2 ;;
+    --isa) ISA="$(arg "$@")"; shift 2 ;;
     --mse) MSE=1; shift ;;
-    --ref-spp) REF_SPP="$2"; shift 2 ;;
+    --ref-spp) REF_SPP="$(arg "$@")"; shift 2 ;;
     -h|--help) usage 0 ;;
     *) echo "bench-mitsuba.sh: unknown option '$1'" >&2; usage 2 >&2 ;;
   esac
