@@ -200,7 +200,7 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         if (Chunked(d)) return Chunk(d, false)[0][index_ - chunkFirst_];
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
-        return FixedToUnitFloat(FastOwenSobol32(index, 0, uint32_t(h >> 32)));
+        return FixedToUnitFloat(FastOwenSobol32(index, 0, ScrambleX(h)));
     }
     Point2f Sample2D(int d) const {
         if (Chunked(d)) {
@@ -210,13 +210,17 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         }
         uint64_t h = PixelDimensionHash(d);
         uint32_t index = Split(d) ? SplitIndex(h) : PermutedIndex(h);
-        // A third 32-bit seed from the same hash: the high half of an odd multiple.
-        uint32_t h2 = static_cast<uint32_t>((h * kGolden2) >> 32);
-        return {FixedToUnitFloat(FastOwenSobol32(index, 0, uint32_t(h >> 32))),
-                FixedToUnitFloat(FastOwenSobol32(index, 1, h2))};
+        return {FixedToUnitFloat(FastOwenSobol32(index, 0, ScrambleX(h))),
+                FixedToUnitFloat(FastOwenSobol32(index, 1, ScrambleY(h)))};
     }
 
   private:
+    // The seeds a dimension's hash h gives: the index permutation's (its low half), the x and
+    // the y scramble's (its high half, and the high half of an odd multiple).
+    static uint32_t PermutationSeed(uint64_t h) { return uint32_t(h); }
+    static uint32_t ScrambleX(uint64_t h) { return uint32_t(h >> 32); }
+    static uint32_t ScrambleY(uint64_t h) { return static_cast<uint32_t>((h * kGolden2) >> 32); }
+
     // Without splitting, for a power-of-two count up to kMaxChunkedCount: the values of a
     // dimension computed for 16 image samples of the pixel at once on first use
     // (ShuffledFastOwenSobolBlock), then looked up by the others. The same values as the
@@ -231,9 +235,8 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         const uint64_t bit = uint64_t(1) << d;
         if (!(chunkX_ & bit) || (both && !(chunkY_ & bit))) {
             const uint64_t h = PixelDimensionHash(d);
-            const uint32_t scrambleY = static_cast<uint32_t>((h * kGolden2) >> 32);
             ShuffledFastOwenSobolBlock(chunk_[d][0], both ? chunk_[d][1] : nullptr, chunkFirst_,
-                                       mask_, uint32_t(h), uint32_t(h >> 32), scrambleY);
+                                       mask_, PermutationSeed(h), ScrambleX(h), ScrambleY(h));
             chunkX_ |= bit;
             if (both) chunkY_ |= bit;
         }
@@ -260,13 +263,13 @@ class SobolSampler final : public SamplerBase<SobolSampler> {
         const int n = count_;
         const uint32_t i = index_;
         if (n == spp_)
-            return PermutationElementMasked(i, static_cast<uint32_t>(n), mask_, uint32_t(h));
-        return PermutationElement(i, static_cast<uint32_t>(n), static_cast<uint32_t>(h));
+            return PermutationElementMasked(i, static_cast<uint32_t>(n), mask_, PermutationSeed(h));
+        return PermutationElement(i, static_cast<uint32_t>(n), PermutationSeed(h));
     }
     uint32_t SplitIndex(uint64_t h) const {
         const uint32_t k = static_cast<uint32_t>(splits_);
         if (splitMode_ == SplitMode::Independent)
-            return PermutationElement(static_cast<uint32_t>(split_), k, static_cast<uint32_t>(h));
+            return PermutationElement(static_cast<uint32_t>(split_), k, PermutationSeed(h));
         return PermutedIndex(h) * k + static_cast<uint32_t>(split_);
     }
 
