@@ -217,9 +217,74 @@ class RawScene {
 };
 
 enum class RaySet { Camera, Diffuse, Shadow };
-enum class Query { Intersect1, Intersect16, Occluded1, Occluded16 };
+enum class Query { Intersect1, Intersect8, Intersect16, Occluded1, Occluded8, Occluded16 };
 const char* kRaySetNames[] = {"camera", "diffuse", "shadow"};
-const char* kQueryNames[] = {"Intersect1", "Intersect16", "Occluded1", "Occluded16"};
+const char* kQueryNames[] = {"Intersect1", "Intersect8", "Intersect16",
+                             "Occluded1",  "Occluded8",  "Occluded16"};
+
+// Packets of W rays (RTCRayHit8 / RTCRayHit16 and their queries): the rays i .. i + W - 1.
+template <int W> struct Packet;
+template <> struct Packet<8> {
+    using RayHit = RTCRayHit8;
+    using Ray = RTCRay8;
+    static void Intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+        rtcIntersect8(v, s, c, r);
+    }
+    static void Occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
+        rtcOccluded8(v, s, c, r);
+    }
+};
+template <> struct Packet<16> {
+    using RayHit = RTCRayHit16;
+    using Ray = RTCRay16;
+    static void Intersect(const int* v, RTCScene s, RTCIntersectContext* c, RayHit* r) {
+        rtcIntersect16(v, s, c, r);
+    }
+    static void Occluded(const int* v, RTCScene s, RTCIntersectContext* c, Ray* r) {
+        rtcOccluded16(v, s, c, r);
+    }
+};
+
+template <int W, typename R>
+void FillPacketRay(const std::vector<BenchRay>& rays, size_t i, int* valid, R* ray) {
+    for (int k = 0; k < W; ++k) {
+        const BenchRay& r = rays[i + size_t(k)];
+        valid[k] = -1;
+        ray->org_x[k] = r.o.x, ray->org_y[k] = r.o.y, ray->org_z[k] = r.o.z;
+        ray->dir_x[k] = r.d.x, ray->dir_y[k] = r.d.y, ray->dir_z[k] = r.d.z;
+        ray->tnear[k] = 0.0f, ray->tfar[k] = r.tfar, ray->time[k] = 0.0f;
+        ray->mask[k] = 0xFFFFFFFFu, ray->id[k] = unsigned(k), ray->flags[k] = 0;
+    }
+}
+
+template <int W>
+void IntersectPackets(const std::vector<BenchRay>& rays, RTCScene scene,
+                      RTCIntersectContext* context, double* sumT, size_t* hits) {
+    for (size_t i = 0; i < rays.size(); i += W) {
+        alignas(64) int valid[W];
+        alignas(64) typename Packet<W>::RayHit rh;
+        FillPacketRay<W>(rays, i, valid, &rh.ray);
+        for (int k = 0; k < W; ++k) {
+            rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        Packet<W>::Intersect(valid, scene, context, &rh);
+        for (int k = 0; k < W; ++k)
+            if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) *sumT += rh.ray.tfar[k], ++*hits;
+    }
+}
+
+template <int W>
+void OccludedPackets(const std::vector<BenchRay>& rays, RTCScene scene,
+                     RTCIntersectContext* context, size_t* hits) {
+    for (size_t i = 0; i < rays.size(); i += W) {
+        alignas(64) int valid[W];
+        alignas(64) typename Packet<W>::Ray ray;
+        FillPacketRay<W>(rays, i, valid, &ray);
+        Packet<W>::Occluded(valid, scene, context, &ray);
+        for (int k = 0; k < W; ++k) *hits += ray.tfar[k] < 0.0f;
+    }
+}
 
 // Args: flags (0 ROBUST, 1 NONE), quality (0 MEDIUM, 1 HIGH), ray set.
 void BM_Embree(benchmark::State& state, Query query) {
@@ -265,26 +330,8 @@ void BM_Embree(benchmark::State& state, Query query) {
                 if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) sumT += rh.ray.tfar, ++hits;
             }
             break;
-        case Query::Intersect16:
-            for (size_t i = 0; i < n; i += 16) {
-                alignas(64) int valid[16];
-                RTCRayHit16 rh;
-                for (int k = 0; k < 16; ++k) {
-                    const BenchRay& r = rays[i + k];
-                    valid[k] = -1;
-                    rh.ray.org_x[k] = r.o.x, rh.ray.org_y[k] = r.o.y, rh.ray.org_z[k] = r.o.z;
-                    rh.ray.dir_x[k] = r.d.x, rh.ray.dir_y[k] = r.d.y, rh.ray.dir_z[k] = r.d.z;
-                    rh.ray.tnear[k] = 0.0f, rh.ray.tfar[k] = r.tfar, rh.ray.time[k] = 0.0f;
-                    rh.ray.mask[k] = 0xFFFFFFFFu, rh.ray.id[k] = unsigned(k);
-                    rh.ray.flags[k] = 0;
-                    rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-                    rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-                }
-                rtcIntersect16(valid, scene.Get(), &context, &rh);
-                for (int k = 0; k < 16; ++k)
-                    if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) sumT += rh.ray.tfar[k], ++hits;
-            }
-            break;
+        case Query::Intersect8: IntersectPackets<8>(rays, scene.Get(), &context, &sumT, &hits); break;
+        case Query::Intersect16: IntersectPackets<16>(rays, scene.Get(), &context, &sumT, &hits); break;
         case Query::Occluded1:
             for (size_t i = 0; i < n; ++i) {
                 const BenchRay& r = rays[i];
@@ -297,22 +344,8 @@ void BM_Embree(benchmark::State& state, Query query) {
                 hits += ray.tfar < 0.0f;  // Embree sets tfar = -inf on a hit
             }
             break;
-        case Query::Occluded16:
-            for (size_t i = 0; i < n; i += 16) {
-                alignas(64) int valid[16];
-                RTCRay16 ray;
-                for (int k = 0; k < 16; ++k) {
-                    const BenchRay& r = rays[i + k];
-                    valid[k] = -1;
-                    ray.org_x[k] = r.o.x, ray.org_y[k] = r.o.y, ray.org_z[k] = r.o.z;
-                    ray.dir_x[k] = r.d.x, ray.dir_y[k] = r.d.y, ray.dir_z[k] = r.d.z;
-                    ray.tnear[k] = 0.0f, ray.tfar[k] = r.tfar, ray.time[k] = 0.0f;
-                    ray.mask[k] = 0xFFFFFFFFu, ray.id[k] = unsigned(k), ray.flags[k] = 0;
-                }
-                rtcOccluded16(valid, scene.Get(), &context, &ray);
-                for (int k = 0; k < 16; ++k) hits += ray.tfar[k] < 0.0f;
-            }
-            break;
+        case Query::Occluded8: OccludedPackets<8>(rays, scene.Get(), &context, &hits); break;
+        case Query::Occluded16: OccludedPackets<16>(rays, scene.Get(), &context, &hits); break;
         }
         benchmark::DoNotOptimize(sumT);
         benchmark::DoNotOptimize(hits);
@@ -320,7 +353,7 @@ void BM_Embree(benchmark::State& state, Query query) {
     state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(n));
     // Sanity figures: camera rays should all hit, shadow rays should be mostly unoccluded.
     state.counters["hit_fraction"] = double(hits) / double(n);
-    if (query == Query::Intersect1 || query == Query::Intersect16)
+    if (query == Query::Intersect1 || query == Query::Intersect8 || query == Query::Intersect16)
         state.counters["mean_t"] = hits ? sumT / double(hits) : 0.0;
 }
 
@@ -331,9 +364,13 @@ void Configurations(benchmark::internal::Benchmark* b, std::vector<int64_t> sets
 
 BENCHMARK_CAPTURE(BM_Embree, Intersect1, Query::Intersect1)
     ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {0, 1}); });
+BENCHMARK_CAPTURE(BM_Embree, Intersect8, Query::Intersect8)
+    ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {0, 1}); });
 BENCHMARK_CAPTURE(BM_Embree, Intersect16, Query::Intersect16)
     ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {0, 1}); });
 BENCHMARK_CAPTURE(BM_Embree, Occluded1, Query::Occluded1)
+    ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {2}); });
+BENCHMARK_CAPTURE(BM_Embree, Occluded8, Query::Occluded8)
     ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {2}); });
 BENCHMARK_CAPTURE(BM_Embree, Occluded16, Query::Occluded16)
     ->Apply([](benchmark::internal::Benchmark* b) { Configurations(b, {2}); });
