@@ -27,8 +27,11 @@
 # folder; Mitsuba's in passes of 256 spp), and the table gains the mean MSE +- its standard
 # error and the CPU ratio at equal error, (MSE_M CPU_M) / (MSE_T CPU_T): with error falling as
 # 1/spp, the CPU time each renderer needs for the same MSE. Own references, because the two
-# expected images differ slightly at edges (Mitsuba's Gaussian is cut at 2 pixels, tessera's at
-# 1.5).
+# exported scenes need not agree to the last bit.
+#
+# Both renderers use the same pixel filter: Mitsuba's default Gaussian (stddev 0.5, cut at 2
+# pixels), which tessera spells --filter gaussian:radius=2,sigma=0.5 (its own default is cut at
+# 1.5 pixels, which averages 5% fewer samples per pixel).
 #
 # Timing: tessera prints the time of its sample loop (scene loading and BVH build excluded)
 # and the process CPU during it; Mitsuba is timed around mi.render() + evaluation on a loaded
@@ -111,13 +114,14 @@ fi
 PY="$VENV/bin/python"
 
 name="$(basename "${SCENE%.*}")"
+FILTER="gaussian:radius=2,sigma=0.5"  # = Mitsuba's gaussian rfilter (mitsuba_export.py)
 mkdir -p "$OUT/mitsuba"
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" \
-  --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" -o "$OUT/mitsuba/$name.xml" >&2
+  --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" --filter "$FILTER" -o "$OUT/mitsuba/$name.xml" >&2
 
 # --- references for --mse (made once per scene and settings, with the native instruction set;
 # the scene file's checksum in the name: an edited scene gets new references)
-REF_TAG="$name-$(cksum <"$SCENE" | cut -d' ' -f1)-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP"
+REF_TAG="$name-$(cksum <"$SCENE" | cut -d' ' -f1)-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP-gaussian2"
 T_REF="$OUT/ref/tessera-$REF_TAG.exr"
 M_REF="$OUT/ref/mitsuba-$REF_TAG.exr"
 if [[ "$MSE" == 1 ]]; then
@@ -125,12 +129,12 @@ if [[ "$MSE" == 1 ]]; then
   if [[ ! -f "$T_REF" ]]; then
     echo "bench-mitsuba.sh: tessera reference, $REF_SPP spp -> $T_REF" >&2
     "$TOOL" render "$SCENE" --res "$RES" --spp "$REF_SPP" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
-      --threads "$THREADS" --sampler independent --seed 424242 -o "$T_REF" >&2
+      --threads "$THREADS" --sampler independent --filter "$FILTER" --seed 424242 -o "$T_REF" >&2
   fi
   if [[ ! -f "$M_REF" ]]; then
     echo "bench-mitsuba.sh: Mitsuba reference, $REF_SPP spp -> $M_REF" >&2
     "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp "$PASS_SPP" --max-depth "$DEPTH" \
-      --rr-depth "$RR_DEPTH" --sampler independent -o "$OUT/ref/mitsuba-ref.xml" >&2
+      --rr-depth "$RR_DEPTH" --sampler independent --filter "$FILTER" -o "$OUT/ref/mitsuba-ref.xml" >&2
     "$PY" - "$OUT/ref/mitsuba-ref.xml" "$((REF_SPP / PASS_SPP))" "$THREADS" "$M_REF" <<'EOF' >&2
 import sys, time
 import mitsuba as mi
@@ -169,7 +173,7 @@ fi
 # over both alike. Mitsuba's cold render (JIT compilation) comes first and is reported apart.
 # Run i: seed i on both sides, images $OUT/tessera-NAME-i.exr and $OUT/mitsuba-NAME-i.exr.
 T_ARGS=("$TOOL" render "$SCENE" --res "$RES" --spp "$SPP" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH"
-        --threads "$THREADS" --sampler "$SAMPLER")
+        --threads "$THREADS" --sampler "$SAMPLER" --filter "$FILTER")
 echo "tessera: ${T_ARGS[*]}" >&2
 echo "mitsuba: $VARIANT, $OUT/mitsuba/$name.xml, $THREADS threads (1 cold + $RUNS warm runs, interleaved with tessera's)" >&2
 R_OUT="$("$PY" - "$OUT/mitsuba/$name.xml" "$VARIANT" "$THREADS" "$RUNS" "$OUT/%s-$name-%d.exr" "$ISA" "${T_ARGS[@]}" <<'EOF'

@@ -38,8 +38,9 @@ What is exported, matching what tessera renders:
     segments: 1 = emitters seen directly, 2 = direct light; tessera counts bounces: 1 = direct
     light) and rr_depth = tessera's --rr-depth (the same meaning and survival rule on both
     sides: roulette after the BSDF sample of path vertex rr_depth on, 1 = the camera ray's hit);
-  * film hdrfilm of the same resolution with a Gaussian filter of stddev 0.5 (tessera's default
-    filter is a Gaussian of sigma 0.5), and the same spp with the Mitsuba sampler that matches
+  * film hdrfilm of the same resolution with a Gaussian filter of stddev 0.5 (tessera's
+    --filter gaussian:radius=2,sigma=0.5 exactly; its default Gaussian, sigma 0.5 cut at 1.5
+    pixels, nearly: FILTERS below), and the same spp with the Mitsuba sampler that matches
     tessera's --sampler: `independent` for independent, `ldsampler` (padded (0,2)-sequences,
     Kollig and Keller) for sobol, `stratified` for stratified (SAMPLERS below).
 
@@ -332,10 +333,14 @@ def default_camera(lo, hi, aspect):
     return origin, np.array([0.0, 0.0, -1.0]), np.array([0.0, 1.0, 0.0]), DEFAULT_YFOV
 
 
-# tessera --filter -> Mitsuba's rfilter. tessera's Gaussian (sigma 0.5) is truncated at radius
-# 1.5 and Mitsuba's (stddev 0.5) at 2.0, both minus their value at the radius: for white noise
-# the effective number of samples per pixel differs by 5% (2.97 against 3.13 pixels' worth).
-FILTERS = {"gaussian": '<rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>',
+# tessera --filter -> Mitsuba's rfilter. Mitsuba's gaussian (stddev 0.5) is cut at 4 stddev = 2
+# pixels, minus its value there: tessera's gaussian:radius=2,sigma=0.5 is the same filter (what
+# the side-by-side benchmark uses). tessera's default Gaussian (sigma 0.5) is cut at 1.5
+# pixels: mapped to the same Mitsuba filter, the effective number of samples per pixel for
+# white noise differs by 5% (2.97 against 3.13 pixels' worth).
+MITSUBA_GAUSSIAN = '<rfilter type="gaussian"><float name="stddev" value="0.5"/></rfilter>'
+FILTERS = {"gaussian": MITSUBA_GAUSSIAN,
+           "gaussian:radius=2,sigma=0.5": MITSUBA_GAUSSIAN,
            "box": '<rfilter type="box"/>'}
 
 # tessera --sampler -> the Mitsuba 3 sampler built on the same idea.
@@ -489,7 +494,8 @@ def main():
                     help="thin-walled glass as glTF's (the gltf_thin_dielectric plugin, default) "
                          "or as Mitsuba's own smooth thindielectric (to measure the difference)")
     ap.add_argument("--filter", default="gaussian", choices=sorted(FILTERS),
-                    help="tessera's --filter (gaussian: stddev 0.5 on both sides; box: a pixel)")
+                    help="tessera's --filter (gaussian: stddev 0.5 on both sides, cut at 1.5 and "
+                         "2 pixels; gaussian:radius=2,sigma=0.5: the same filter; box: a pixel)")
     ap.add_argument("--back", default="bsdf", choices=["bsdf", "null"],
                     help="BSDF of the back copy of a two-sided emitter: the material's (default) "
                          "or null (the old export: rays from behind pass through the light)")

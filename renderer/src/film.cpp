@@ -392,10 +392,7 @@ bool Film::Write(const std::string& path, const ImageMetadata& meta, float expos
     attributes.strings.push_back({"tessera:integrator", meta.integrator});
     attributes.strings.push_back({"tessera:scene", meta.scene});
     attributes.strings.push_back({"tessera:seed", std::to_string(meta.seed)});
-    char filter[64];
-    std::snprintf(filter, sizeof filter, "%s:%g", FilterName(options_.filter.kind),
-                  double(options_.filter.radius));
-    attributes.strings.push_back({"tessera:filter", filter});
+    attributes.strings.push_back({"tessera:filter", FilterSpec(options_.filter)});
     return WriteExr(path, image, attributes, error);
 }
 

@@ -156,6 +156,36 @@ TEST(Filter, Parse) {
     EXPECT_NE(error.find("lanczos"), std::string::npos) << "lists the valid names: " << error;
     EXPECT_FALSE(tr::ParseFilter("box:-1", &f, &error));
     EXPECT_FALSE(tr::ParseFilter("box:x", &f, &error));
+    // The Gaussian's two parameters (pbrt-v4's radius and sigma).
+    ASSERT_TRUE(tr::ParseFilter("gaussian:2", &f, &error)) << error;
+    EXPECT_EQ(f.radius, 2.0f);
+    EXPECT_EQ(f.sigma, 2.0f / 3.0f);  // the default's shape, stretched
+    ASSERT_TRUE(tr::ParseFilter("gaussian:radius=2,sigma=0.5", &f, &error)) << error;
+    EXPECT_EQ(f.radius, 2.0f);
+    EXPECT_EQ(f.sigma, 0.5f);
+    ASSERT_TRUE(tr::ParseFilter("gaussian:sigma=0.4", &f, &error)) << error;
+    EXPECT_FLOAT_EQ(f.radius, 1.2f);
+    ASSERT_TRUE(tr::ParseFilter("tent:radius=1.5", &f, &error)) << error;
+    EXPECT_EQ(f.radius, 1.5f);
+    for (const char* bad : {"gaussian:radius=2,radius=3", "box:sigma=1", "gaussian:sigma=0",
+                            "gaussian:foo=1", "gaussian:radius=", "gaussian:radius=2,",
+                            "gaussian:sigma=6"}) {
+        error.clear();
+        EXPECT_FALSE(tr::ParseFilter(bad, &f, &error)) << bad;
+        EXPECT_NE(error.find(bad), std::string::npos) << bad << ": " << error;
+        EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+    }
+    // FilterSpec reads back to the same filter (the EXR's tessera:filter attribute).
+    for (const char* spec : {"gaussian", "gaussian:2", "gaussian:radius=2,sigma=0.5", "box",
+                             "lanczos:3", "tent:1.25"}) {
+        tr::Filter a, b;
+        ASSERT_TRUE(tr::ParseFilter(spec, &a, &error)) << error;
+        ASSERT_TRUE(tr::ParseFilter(tr::FilterSpec(a), &b, &error)) << spec << ": " << error;
+        EXPECT_EQ(a.kind, b.kind) << spec;
+        EXPECT_EQ(a.radius, b.radius) << spec;
+        EXPECT_EQ(a.sigma, b.sigma) << spec << " -> " << tr::FilterSpec(a);
+    }
+    EXPECT_EQ(tr::FilterSpec(tr::DefaultFilter(tr::Filter::Kind::Gaussian)), "gaussian:1.5");
 }
 
 // ---- constant radiance -------------------------------------------------------------------
@@ -463,7 +493,9 @@ TEST(ImageIo, ExrFromOpenExrReadsBackAsOpenImageIosOwn) {
         const OIIO::ParamValue* q = a.find_attribute(p.name());
         ASSERT_TRUE(q) << p.name();
         EXPECT_EQ(q->type(), p.type()) << p.name();
-        if (p.name() != "DateTime") EXPECT_EQ(q->get_string(), p.get_string()) << p.name();
+        if (p.name() != "DateTime") {
+            EXPECT_EQ(q->get_string(), p.get_string()) << p.name();
+        }
     }
     fs::remove(ours);
     fs::remove(theirs);

@@ -280,7 +280,8 @@ TEST_F(BadInput, RenderParseErrors) {
 }
 
 TEST_F(BadInput, RenderAcceptedNonsense) {
-    for (const char* f : {"box:1e-50", "gaussian:1e-50", "lanczos:0.001", "lanczos:", "box:nan"})
+    for (const char* f : {"box:1e-50", "gaussian:1e-50", "lanczos:0.001", "lanczos:", "box:nan",
+                          "box:sigma=1", "gaussian:sigma=0", "gaussian:radius=2,radius=2"})
         ExpectOneLineError(Render({"--filter", f}), "filter");
     ExpectOneLineError(Render({"--background", "1e39,0,0"}), "--background");
     ExpectOneLineError(Render({"--light-samples", "2000000000", "--integrator", "direct"}),

@@ -30,9 +30,13 @@ struct Filter {
 };
 
 // "box" | "tent" | "gaussian" | "lanczos", each with its default radius; an optional
-// ":RADIUS" suffix overrides it ("lanczos:3" is Lanczos with a = 3). On an unknown name or a
-// bad radius returns false with a message listing the valid ones.
+// ":RADIUS" suffix overrides it ("lanczos:3" is Lanczos with a = 3; "gaussian:2" keeps the
+// shape, sigma = radius / 3), or ":radius=R" and for the Gaussian ":radius=R,sigma=S"
+// (pbrt-v4's two parameters; "gaussian:radius=2,sigma=0.5" is Mitsuba 3's default Gaussian).
+// On an unknown name or parameter or a bad value returns false with one line saying which.
 bool ParseFilter(const std::string& name, Filter* out, std::string* error);
+// The spec ParseFilter reads back into f ("gaussian:1.5", "gaussian:radius=2,sigma=0.5").
+std::string FilterSpec(const Filter& f);
 const char* FilterName(Filter::Kind kind);
 // The filter of that kind with its default radius (and sigma).
 Filter DefaultFilter(Filter::Kind kind);
