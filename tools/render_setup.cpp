@@ -103,7 +103,9 @@ void AddRenderFlags(CLI::App* cmd, RenderFlags* o) {
     cmd->add_option("--threads", o->threads, "Render threads; 0 = all cores");
     cmd->add_option("--camera", o->camera, "Index of the glTF camera (0 = first or default)");
     cmd->add_option("--crop", o->crop, "Render only the pixel window x0,y0,x1,y1 (half-open)");
-    cmd->add_option("--filter", o->filter, "Reconstruction filter: box, tent, gaussian, lanczos [:RADIUS], gaussian:radius=R,sigma=S");
+    cmd->add_option("--filter", o->filter,
+                    "Reconstruction filter: box, tent, gaussian, lanczos [:RADIUS]; "
+                    "gaussian:radius=R,sigma=S");
     cmd->add_option("--envmap", o->envmap,
                     "Environment map (lat-long .exr/.hdr, +Y up, centre looks down -Z)");
     cmd->add_option("--background", o->background,

@@ -65,7 +65,7 @@ void RunZonePlate(const ZonePlateOptions& o) {
     filmOptions.aovs = o.aovs;
     std::string error;
     if (!renderer::ParseFilter(o.filter, &filmOptions.filter, &error))
-        throw CommandError("--filter: " + error);
+        throw CommandError("--filter " + error);
     if (!renderer::CheckImageExtension(o.output, &error)) throw CommandError("-o: " + error);
     CheckWritable(o.output, "-o");
 

@@ -82,7 +82,7 @@ bool ParseNumber(const std::string& text, double lo, double hi, double* value) {
 bool ParseFilterParameters(const std::string& spec, const std::string& text, Filter* f,
                            std::string* error) {
     auto fail = [&](const std::string& what) {
-        if (error) *error = "filter '" + spec + "': " + what;
+        if (error) *error = "'" + spec + "': " + what;
         return false;
     };
     // Below half a pixel, pixels between samples get no weight at all (black).
@@ -99,7 +99,8 @@ bool ParseFilterParameters(const std::string& spec, const std::string& text, Fil
             if (comma == std::string::npos) comma = text.size();
             const std::string item = text.substr(start, comma - start);
             const size_t eq = item.find('=');
-            const std::string key = item.substr(0, eq), value = eq == std::string::npos ? "" : item.substr(eq + 1);
+            const std::string key = item.substr(0, eq);
+            const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
             if (key == "radius") {
                 if (hasRadius || !ParseNumber(value, 0.5, 16.0, &radius)) return fail(kRadiusRule);
                 hasRadius = true;
@@ -116,7 +117,8 @@ bool ParseFilterParameters(const std::string& spec, const std::string& text, Fil
     }
     if (hasSigma && !hasRadius) {
         radius = 3.0 * sigma;
-        if (radius > 16.0) return fail("sigma without a radius gives radius 3 sigma, at most 16 pixels");
+        if (radius > 16.0)
+            return fail("sigma without a radius gives radius 3 sigma, at most 16 pixels");
     }
     f->radius = static_cast<float>(radius);
     if (f->kind == Filter::Kind::Gaussian)
@@ -144,9 +146,9 @@ bool ParseFilter(const std::string& spec, Filter* out, std::string* error) {
         return true;
     }
     if (error)
-        *error = "unknown filter '" + spec +
-                 "' (valid: box, tent, gaussian, lanczos, optionally NAME:RADIUS or "
-                 "gaussian:radius=R,sigma=S)";
+        *error = "'" + spec +
+                 "': unknown filter (valid: box, tent, gaussian, lanczos, optionally NAME:RADIUS "
+                 "or gaussian:radius=R,sigma=S)";
     return false;
 }
 
