@@ -3,7 +3,7 @@
 
     .venv-mitsuba/bin/python scripts/mitsuba_variance.py
         [--scene scenes/cornell-box/cornell_box.gltf] [--res 64x64] [--spp 16] [--seeds 16] [--max-depth 5] [--rr-depth 5]
-        [--filter gaussian|box] [--sampler independent] [--back bsdf|null]
+        [--filter gaussian|gaussian:radius=2,sigma=0.5|box] [--sampler independent] [--back bsdf|null]
         [--tessera-arg=--light-sampler=bvh ...] [--mitsuba-xml-sub OLD=NEW ...]
         [-o out/mitsuba-variance/NAME]
 
@@ -63,7 +63,9 @@ def main():
     ap.add_argument("--seeds", type=int, default=16)
     ap.add_argument("--max-depth", type=int, default=5)
     ap.add_argument("--rr-depth", type=int, default=5)
-    ap.add_argument("--filter", default="gaussian", choices=["gaussian", "box"])
+    ap.add_argument("--filter", default="gaussian",
+                    choices=["gaussian", "gaussian:radius=2,sigma=0.5", "box"],
+                    help="tessera's --filter (the second: Mitsuba's Gaussian exactly)")
     ap.add_argument("--sampler", default="independent",
                     choices=["independent", "sobol", "stratified"],
                     help="tessera's --sampler (Mitsuba: its counterpart, mitsuba_export.py)")
