@@ -5,7 +5,11 @@
 # same Russian-roulette setting (--rr-depth, default 5: Mitsuba's rr_depth on both sides).
 #
 #   bash scripts/mitsuba-msecurve.sh [--res 32x32] [--spp 1,4,16,64] [--seeds 3] [--ref-spp 4096]
-#        [--rr-depth 5]
+#        [--rr-depth 5] [--filter gaussian|gaussian:radius=2,sigma=0.5|box]
+#
+# --filter is tessera's (mitsuba_export.py maps it): the default, tessera's own Gaussian, is cut
+# at 1.5 pixels against Mitsuba's 2, which gives Mitsuba 5% more samples per pixel's worth;
+# gaussian:radius=2,sigma=0.5 is Mitsuba's filter exactly.
 #
 # Mitsuba rounds the sample count per sampler (stratified and multijitter to a square,
 # ldsampler to a power of two, orthogonal to a prime squared): the spp actually used (read
@@ -17,7 +21,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 SCENE=scenes/cornell-box/cornell_box.gltf
-RES=32x32 SPP=1,4,16,64 SEEDS=3 REF_SPP=4096 DEPTH=5 RR_DEPTH=5
+RES=32x32 SPP=1,4,16,64 SEEDS=3 REF_SPP=4096 DEPTH=5 RR_DEPTH=5 FILTER=gaussian
 TOOL="${TESSERA_TOOL:-build/tools/tessera}"
 VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 OUT="${OUT:-out/mitsuba-curves}"
@@ -29,7 +33,8 @@ while [[ $# -gt 0 ]]; do
     --seeds) SEEDS="$2"; shift 2 ;;
     --ref-spp) REF_SPP="$2"; shift 2 ;;
     --rr-depth) RR_DEPTH="$2"; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --filter) FILTER="$2"; shift 2 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "mitsuba-msecurve.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -44,15 +49,15 @@ mkdir -p "$OUT/mitsuba" "$OUT/tessera" "$OUT/all/crops"
 # --- tessera: its reference and curves
 [[ -f "$OUT/tessera/reference.exr" ]] ||
   nice -n 10 "$TOOL" render "$SCENE" --res "$RES" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" --sampler independent \
-    --spp "$REF_SPP" --seed 424242 --aovs -o "$OUT/tessera/reference.exr"
+    --filter "$FILTER" --spp "$REF_SPP" --seed 424242 --aovs -o "$OUT/tessera/reference.exr"
 [[ -f "$OUT/tessera/curves.csv" ]] ||
   nice -n 10 "$TOOL" msecurve --scene "$SCENE" --res "$RES" --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
-    --reference "$OUT/tessera/reference.exr" --samplers "$TESSERA_SAMPLERS" --spp "$SPP" \
+    --filter "$FILTER" --reference "$OUT/tessera/reference.exr" --samplers "$TESSERA_SAMPLERS" --spp "$SPP" \
     --seeds "$SEEDS" -o "$OUT/tessera"
 
 # --- Mitsuba: export once, then every (sampler, spp, seed) in one process
 "$PY" scripts/mitsuba_export.py "$SCENE" --res "$RES" --spp 1 --max-depth "$DEPTH" --rr-depth "$RR_DEPTH" \
-  -o "$OUT/mitsuba/scene.xml" >&2
+  --filter "$FILTER" -o "$OUT/mitsuba/scene.xml" >&2
 nice -n 10 "$PY" - "$OUT/mitsuba" "$SPP" "$SEEDS" "$REF_SPP" <<'PY' > "$OUT/mitsuba/renders.txt"
 import os, re, sys
 import mitsuba as mi
@@ -106,7 +111,7 @@ samplers: $TESSERA_SAMPLERS,$msamplers
 spp: $SPP
 seeds: $SEEDS
 seed_base: 0
-render: --res $RES --max-depth $DEPTH --rr-depth $RR_DEPTH (Mitsuba: max_depth $((DEPTH + 1)), rr_depth $RR_DEPTH)
+render: --res $RES --max-depth $DEPTH --rr-depth $RR_DEPTH --filter $FILTER (Mitsuba: max_depth $((DEPTH + 1)), rr_depth $RR_DEPTH)
 x_axis: samples per pixel (as used)
 metric: MSE and relMSE over R,G,B, relMSE epsilon 0.01
 noise_floor_mse: 0
