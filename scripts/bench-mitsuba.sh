@@ -120,8 +120,8 @@ mkdir -p "$OUT/mitsuba"
   --rr-depth "$RR_DEPTH" --sampler "$SAMPLER" --filter "$FILTER" -o "$OUT/mitsuba/$name.xml" >&2
 
 # --- references for --mse (made once per scene and settings, with the native instruction set;
-# the scene file's checksum in the name: an edited scene gets new references)
-REF_TAG="$name-$(cksum <"$SCENE" | cut -d' ' -f1)-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP-gaussian2"
+# the scene file's checksum and the filter in the name: an edited scene gets new references)
+REF_TAG="$name-$(cksum <"$SCENE" | cut -d' ' -f1)-$RES-d$DEPTH-rr$RR_DEPTH-$REF_SPP-${FILTER//[:=,]/-}"
 T_REF="$OUT/ref/tessera-$REF_TAG.exr"
 M_REF="$OUT/ref/mitsuba-$REF_TAG.exr"
 if [[ "$MSE" == 1 ]]; then

@@ -26,14 +26,16 @@ TOOL="${TESSERA_TOOL:-build/tools/tessera}"
 VENV="${MITSUBA_VENV:-$ROOT/.venv-mitsuba}"
 OUT="${OUT:-out/mitsuba-curves}"
 TESSERA_SAMPLERS="${TESSERA_SAMPLERS:-sobol,zsobol,halton,stratified,independent}"
+# The value of option $1 (exits with one line when it has none; set -e carries the exit out).
+arg() { [[ $# -ge 2 ]] || { echo "mitsuba-msecurve.sh: $1 needs a value" >&2; exit 2; }; printf '%s' "$2"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    --res) RES="$2"; shift 2 ;;
-    --spp) SPP="$2"; shift 2 ;;
-    --seeds) SEEDS="$2"; shift 2 ;;
-    --ref-spp) REF_SPP="$2"; shift 2 ;;
-    --rr-depth) RR_DEPTH="$2"; shift 2 ;;
-    --filter) FILTER="$2"; shift 2 ;;
+    --res) RES="$(arg "$@")"; shift 2 ;;
+    --spp) SPP="$(arg "$@")"; shift 2 ;;
+    --seeds) SEEDS="$(arg "$@")"; shift 2 ;;
+    --ref-spp) REF_SPP="$(arg "$@")"; shift 2 ;;
+    --rr-depth) RR_DEPTH="$(arg "$@")"; shift 2 ;;
+    --filter) FILTER="$(arg "$@")"; shift 2 ;;
     -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "mitsuba-msecurve.sh: unknown option '$1'" >&2; exit 2 ;;
   esac

@@ -30,6 +30,7 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import mitsuba_export  # noqa: E402 (standard library and numpy only; its FILTERS name --filter's choices)
 
 
 def load(mi, path):
@@ -63,8 +64,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=16)
     ap.add_argument("--max-depth", type=int, default=5)
     ap.add_argument("--rr-depth", type=int, default=5)
-    ap.add_argument("--filter", default="gaussian",
-                    choices=["gaussian", "gaussian:radius=2,sigma=0.5", "box"],
+    ap.add_argument("--filter", default="gaussian", choices=sorted(mitsuba_export.FILTERS),
                     help="tessera's --filter (the second: Mitsuba's Gaussian exactly)")
     ap.add_argument("--sampler", default="independent",
                     choices=["independent", "sobol", "stratified"],
@@ -94,7 +94,6 @@ def main():
 
     import mitsuba as mi
     import drjit as dr
-    import mitsuba_export
     mi.set_variant("llvm_ad_rgb")
     dr.set_thread_count(a.threads)
 

@@ -102,10 +102,12 @@ bool ParseFilterParameters(const std::string& spec, const std::string& text, Fil
             const std::string key = item.substr(0, eq);
             const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
             if (key == "radius") {
-                if (hasRadius || !ParseNumber(value, 0.5, 16.0, &radius)) return fail(kRadiusRule);
+                if (hasRadius) return fail("radius given twice");
+                if (!ParseNumber(value, 0.5, 16.0, &radius)) return fail(kRadiusRule);
                 hasRadius = true;
             } else if (key == "sigma" && f->kind == Filter::Kind::Gaussian) {
-                if (hasSigma || !ParseNumber(value, 0.1, 16.0, &sigma))
+                if (hasSigma) return fail("sigma given twice");
+                if (!ParseNumber(value, 0.1, 16.0, &sigma))
                     return fail("sigma must be a number in [0.1, 16] pixels");
                 hasSigma = true;
             } else {

@@ -175,6 +175,8 @@ TEST(Filter, Parse) {
         EXPECT_NE(error.find(bad), std::string::npos) << bad << ": " << error;
         EXPECT_EQ(error.find('\n'), std::string::npos) << error;
     }
+    ASSERT_FALSE(tr::ParseFilter("gaussian:radius=2,radius=2", &f, &error));
+    EXPECT_NE(error.find("radius given twice"), std::string::npos) << error;
     // FilterSpec reads back to the same filter (the EXR's tessera:filter attribute).
     for (const char* spec : {"gaussian", "gaussian:2", "gaussian:radius=2,sigma=0.5", "box",
                              "lanczos:3", "tent:1.25"}) {
